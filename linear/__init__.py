@@ -7,5 +7,6 @@
 | `coefficients`  | full pad-DOF K, C, M by perturbation; reduced frequency-dependent 2x2 K(omega), C(omega) |
 | `rotordynamics` | undamped modes, critical-speed map, Campbell diagram and log decrement, gravity statics |
 | `statespace`    | synchronous unbalance response with python-control state-space models |
+| `machine_statics` | static equilibrium of the whole machine by Newton on the transient's own equations, and its Jacobian eigenvalues |
 | `padded_system` | rotor + supports + every bearing's pad DOFs: Campbell and unbalance response with the full bearing model |
 """

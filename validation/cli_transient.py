@@ -121,7 +121,7 @@ def _cmd_simulate(args) -> int:
     try:
         settle = units.to_si(args.settle, "time", "--settle")
         result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
-                            progress=not args.no_progress, settle_time=settle)
+                            progress=not args.no_progress, settle_time=settle, start=args.start)
     except SimulationError as exc:
         print(f"tpjb simulate: {exc}", file=sys.stderr)
         part = exc.partial
@@ -251,6 +251,9 @@ def register(subparsers) -> None:
     p.add_argument("--settle", default="3s", help="longest settle to the static equilibrium "
                    "(default 3s; stops earlier once converged)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--start", choices=("synchronous", "rest"), default="synchronous",
+                   help="initial state: the linear steady synchronous orbit (default) or rest at "
+                        "the static equilibrium (unbalance as a step load)")
     p.set_defaults(func=_cmd_simulate)
 
     p = subparsers.add_parser("startup", help="speed ramps of a machine case, one per unbalance")

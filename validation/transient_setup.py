@@ -22,6 +22,7 @@ import math
 
 import numpy as np
 
+from tpjb.linear.machine_statics import solve_machine_statics
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_orbit
@@ -237,17 +238,19 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
                         settle_tol: float = 1e-5, max_time: float = 3.0,
                         top_speed: float | None = None,
                         cutoff_factor: float = MACHINE_CUTOFF_FACTOR) -> tuple[np.ndarray, dict]:
-    """Static equilibrium of a machine case at constant `speed` [rad/s] without unbalance: start at
-    the linear statics (`machine_linear_start`; the centred rotor if that fails), then a damped
-    settle of the transient in windows of 0.05 s (it absorbs the pad weight, the casing statics
-    through the films and the modal truncation of the static shape). Converged when every journal
-    and every pad (xi, and the tilt times the pivot arm) moves less than `settle_tol` C_b over a
-    window; `info["converged"]` says whether it did (a dry pad, whose film carries nothing, has
-    no tilt stiffness and may keep drifting). A configuration that is linearly unstable at
-    `speed` does not settle: its whirl grows until the run stops with a SimulationError (the
-    original compressor bearings above ~5000 rpm, see the transient report). `top_speed`
-    and `cutoff_factor` set the modal cut-off (cutoff_factor x top speed), so that the state
-    vector matches the run's. Cached per (case, speed, cells, top_speed, cutoff_factor)."""
+    """Static equilibrium of a machine case at constant `speed` [rad/s] without unbalance.
+
+    First Newton on the transient's own statics (`tpjb.linear.machine_statics`) from the linear
+    statics (`machine_linear_start`; the centred rotor if that fails): it absorbs the pad weight,
+    the casing statics through the films and the modal truncation of the static shape, and it
+    finds the equilibrium also where that is unstable (the original compressor above ~4150 rpm),
+    so a run there starts settled and shows the whirl growing from it. Only if Newton fails, a
+    damped settle of the transient in windows of 0.05 s: converged when every journal and every
+    pad (xi, and the tilt times the pivot arm) moves less than `settle_tol` C_b over a window
+    (a dry pad, whose film carries nothing, has no tilt stiffness and may keep drifting).
+    `info["converged"]` says whether either did. `top_speed` and `cutoff_factor` set the modal
+    cut-off (cutoff_factor x top speed), so that the state vector matches the run's. Cached per
+    (case, speed, cells, top_speed, cutoff_factor)."""
     from tpjb.nonlinear.runs import run_machine
 
     key = (case, speed, cells, top_speed, cutoff_factor, max_time)
@@ -267,7 +270,21 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
     window = min(0.05, max_time)
     t_done = 0.0
     change = math.inf
-    while t_done < max_time - 1e-12:
+    while True:
+        newton = solve_machine_statics(ms, y)
+        if newton.converged:
+            how = f"Newton on the machine statics (tpjb.linear.machine_statics) from the {start}"
+            if t_done > 0:
+                how += f" after a {t_done:.3g} s damped settle"
+            info = {"method": how, "iterations": newton.iterations, "settle_time_s": t_done,
+                    "residual_ratio": newton.residual_ratio, "converged": True,
+                    "journals_m": ms.journal_positions(newton.y).tolist()}
+            _MEQ_CACHE[key] = (newton.y.copy(), dict(info))
+            return newton.y, info
+        if t_done >= max_time - 1e-12 or change < settle_tol:
+            break
+        # a pad falling free (dry film, pivot separated) has no static stiffness for Newton to
+        # use: let the transient carry it onto its film, then try Newton again
         r = run_machine(ms, y, window, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
                         dt_out=window / 50)
         jp = np.array([ms.journal_positions(s) for s in r.state])
@@ -278,13 +295,27 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
                          float(np.max(np.ptp(pads[:, :, 1], axis=0)) * blk.film.arm / blk.clearance))
         y = r.state[-1].copy()
         t_done += window
-        if change < settle_tol:
-            break
     info = {"method": f"damped settle of the machine transient (no unbalance) from the {start}",
             "settle_time_s": t_done, "change": change, "converged": change < settle_tol,
             "journals_m": ms.journal_positions(y).tolist()}
     _MEQ_CACHE[key] = (y.copy(), dict(info))
     return y, info
+
+
+def _run_recorded(ms, y0, t_end: float, metadata: dict, **kwargs):
+    """run_machine with `metadata` added to the result, also to the partial result of a run that
+    stops (SimulationError), so that a stopped run's file still says how it was started."""
+    from tpjb.nonlinear.errors import SimulationError
+    from tpjb.nonlinear.runs import run_machine
+
+    try:
+        r = run_machine(ms, y0, t_end, **kwargs)
+    except SimulationError as exc:
+        if exc.partial is not None:
+            exc.partial.metadata.update(metadata)
+        raise
+    r.metadata.update(metadata)
+    return r
 
 
 def startup_run(case: str, unbalance: float, start: float, end: float, rate: float,
@@ -294,7 +325,6 @@ def startup_run(case: str, unbalance: float, start: float, end: float, rate: flo
     """Speed ramp start -> end [rad/s] at `rate` [rad/s^2] with `unbalance` [kg m] at `station`,
     from the static equilibrium at the start speed; `checkpoint` is written as the run goes and,
     with `resume`, an existing one is continued. Returns a MachineResult."""
-    from tpjb.nonlinear.runs import run_machine
 
     c = machine_case(case)
     unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
@@ -304,29 +334,40 @@ def startup_run(case: str, unbalance: float, start: float, end: float, rate: flo
     t_end = abs(end - start) / rate
     # records every 1/8 top-speed period (the per-revolution statistics see every step);
     # checkpoints after each twentieth of the ramp
-    r = run_machine(ms, y0, t_end, tolerance=MACHINE_TOLERANCE,
-                    dt_out=2 * math.pi / max(start, end) / 8, chunks=20, progress=progress,
-                    checkpoint=checkpoint, resume=resume)
-    r.metadata["initial_state"] = info
-    r.metadata["case"] = case
-    return r
+    return _run_recorded(ms, y0, t_end, {"initial_state": info, "case": case},
+                         tolerance=MACHINE_TOLERANCE, dt_out=2 * math.pi / max(start, end) / 8,
+                         chunks=20, progress=progress, checkpoint=checkpoint, resume=resume)
 
 
 def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
                station="impeller", cells: int | None = None, progress: bool = False,
-               cutoff_factor: float = MACHINE_CUTOFF_FACTOR, settle_time: float = 3.0):
-    """Constant-speed run with `unbalance` [kg m] at `station` from the static equilibrium at
-    `speed` [rad/s], for `revolutions`. Returns a MachineResult."""
-    from tpjb.nonlinear.runs import run_machine
+               cutoff_factor: float = MACHINE_CUTOFF_FACTOR, settle_time: float = 3.0,
+               start: str = "synchronous"):
+    """Constant-speed run with `unbalance` [kg m] at `station` at `speed` [rad/s], for
+    `revolutions`. start = "synchronous": from the linear steady synchronous state about the
+    static equilibrium (`tpjb.linear.machine_statics.synchronous_state`: the run begins on the
+    linearised machine's periodic orbit), falling back to rest if that state puts a film at
+    h <= 0; "rest": from the static equilibrium, the unbalance applied as a step at t = 0.
+    Returns a MachineResult; metadata["initial_state"]["start"] says which start was used."""
+    from tpjb.linear.machine_statics import synchronous_state
 
+    if start not in ("synchronous", "rest"):
+        raise InputError("start", start, "'synchronous' or 'rest'")
     c = machine_case(case)
     unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
     y0, info = machine_equilibrium(case, speed, cells, cutoff_factor=cutoff_factor,
                                    max_time=settle_time)
     ms = machine_system(case, speed, unb, cells, cutoff_factor)
+    info["start"] = "rest (static equilibrium, unbalance applied at t = 0)"
+    if start == "synchronous" and unb:
+        balanced = machine_system(case, speed, (), cells, cutoff_factor)
+        ys = synchronous_state(ms, balanced, y0)
+        if ms.rhs_into(0.0, ys, np.empty_like(ys)) == 0:
+            y0 = ys
+            info["start"] = "linear steady synchronous state about the static equilibrium"
+        else:
+            info["start"] += " (the linear synchronous state puts a film at h <= 0)"
     T = 2 * math.pi / speed
-    r = run_machine(ms, y0, revolutions * T, tolerance=MACHINE_TOLERANCE,
-                    dt_out=T / 64, chunks=revolutions, progress=progress)
-    r.metadata["initial_state"] = info
-    r.metadata["case"] = case
-    return r
+    return _run_recorded(ms, y0, revolutions * T, {"initial_state": info, "case": case},
+                         tolerance=MACHINE_TOLERANCE, dt_out=T / 64, chunks=revolutions,
+                         progress=progress)

@@ -1,0 +1,111 @@
+"""Machine statics by Newton on the transient's own equations (tpjb.linear.machine_statics)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from tpjb.linear.machine_statics import jacobian_eigenvalues, position_rows, solve_machine_statics
+from tpjb.nonlinear.errors import InputError
+from tpjb.nonlinear.runs import run_machine
+from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_linear_start,
+                                             machine_system, unbalance_at, machine_case)
+
+RPM = math.pi / 30.0
+
+
+@pytest.fixture(scope="module")
+def alternate_6300():
+    ms = machine_system("compressor_alternate", 6300 * RPM)
+    res = solve_machine_statics(ms, machine_linear_start(ms, 6300 * RPM))
+    return ms, res
+
+
+def test_position_rows_cover_the_state_once(alternate_6300):
+    ms, _ = alternate_6300
+    pos, acc = position_rows(ms.layout)
+    both = np.concatenate([pos, acc])
+    assert both.size == ms.layout.size and np.unique(both).size == ms.layout.size
+
+
+def test_newton_statics_zero_every_acceleration(alternate_6300):
+    ms, res = alternate_6300
+    assert res.converged and res.iterations <= 10
+    pos, acc = position_rows(ms.layout)
+    dy = ms.rhs(0.0, res.y)
+    # velocities are zero by construction, so the position rows of y' vanish exactly
+    assert np.all(dy[pos] == 0.0)
+    # the largest acceleration at the start (linear statics) is the scale: Newton's quadratic
+    # convergence takes it down by many orders; 1e-7 is the solver's own stopping ratio
+    r0 = np.linalg.norm(ms.rhs(0.0, machine_linear_start(ms, 6300 * RPM))[acc])
+    assert np.linalg.norm(dy[acc]) <= 1e-7 * r0
+
+
+def test_the_transient_stays_at_the_newton_equilibrium(alternate_6300):
+    """Independent check: integrating the transient (stable at 6300 rpm with the alternate
+    bearings) from the Newton point for 0.02 s must not move it. Bound 1e-6 C_b: the error-
+    controlled step (rtol 1e-4) on a state at rest with residual accelerations ~1e-7 of the
+    start's moves it by (1e-7 x 9.8 m/s^2) t^2 / 2 ~ 2e-13 m, far below; a wrong equilibrium
+    (e.g. the bearing-by-bearing linear statics, which leave the pad weight out) moves by
+    1e-3..1e-2 C_b in that time."""
+    ms, res = alternate_6300
+    r = run_machine(ms, res.y, 0.02, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
+                    dt_out=0.001)
+    C = min(b.clearance for b in ms.blocks)
+    jp = np.array([ms.journal_positions(s) for s in r.state])
+    assert np.max(np.abs(jp - jp[0])) <= 1e-6 * C
+    lin = machine_linear_start(ms, 6300 * RPM)
+    r_lin = run_machine(ms, lin, 0.02, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
+                        dt_out=0.001)
+    jl = np.array([ms.journal_positions(s) for s in r_lin.state])
+    assert np.max(np.abs(jl - jl[0])) > 1e-4 * C        # the check can tell a wrong start
+
+
+def test_unstable_equilibrium_is_found_and_unstable():
+    """The original compressor at 6300 rpm: the settle never converges there (growing whirl),
+    Newton does; the transient's own Jacobian then has a right-half-plane pair."""
+    ms = machine_system("compressor_original", 6300 * RPM)
+    res = solve_machine_statics(ms, machine_linear_start(ms, 6300 * RPM))
+    assert res.converged
+    lam = jacobian_eigenvalues(ms, res.y)
+    assert lam[0].real > 0 and abs(lam[0].imag) > 0
+
+
+def test_statics_refuse_a_system_with_unbalance():
+    c = machine_case("compressor_alternate")
+    ms = machine_system("compressor_alternate", 6300 * RPM, (unbalance_at(c, 1e-3),))
+    with pytest.raises(InputError, match="unbalances"):
+        solve_machine_statics(ms, np.zeros(ms.layout.size))
+
+
+def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic():
+    """The synchronous start (transient's own Jacobian, one complex solve) against the linear
+    pad-DOF unbalance response (separate route: bearing-by-bearing perturbation, full FE rotor):
+    journal amplitudes within 2 % (the issue's linear-vs-nonlinear bound; modal truncation at
+    80 x speed holds the journal response to 1 %). Then one revolution of the nonlinear transient
+    from it returns to it within 2 % of the orbit size (0.7 oz in keeps the orbit below 1 % of
+    C_b, where the nonlinearity is ~1e-3), while a start from rest misses by the orbit size."""
+    from tpjb.linear.machine_statics import synchronous_state
+    from tpjb.linear.padded_system import unbalance_response_pad_dofs
+
+    w = 6300 * RPM
+    c = machine_case("compressor_alternate")
+    u = unbalance_at(c, 0.7 * 0.0254 * 0.028349523125)       # 0.7 oz in
+    ms = machine_system("compressor_alternate", w, (u,), cutoff_factor=80.0)
+    bal = machine_system("compressor_alternate", w, (), cutoff_factor=80.0)
+    eq = solve_machine_statics(bal, machine_linear_start(bal, w))
+    ys = synchronous_state(ms, bal, eq.y)
+    ys_quarter = synchronous_state(ms, bal, eq.y, t=0.5 * math.pi / w)
+    jmap = np.stack([ms.journal_positions(e) for e in np.eye(ms.layout.size)], axis=-1)
+    z = jmap @ (ys - eq.y) - 1j * (jmap @ (ys_quarter - eq.y))   # complex journal amplitudes
+    lin = unbalance_response_pad_dofs(c.machine, [u], [w]).relative[0]
+    assert np.allclose(np.abs(z), np.abs(lin), rtol=0.02, atol=0.0), (np.abs(z), np.abs(lin))
+    T = 2 * math.pi / w
+    C = min(b.clearance for b in ms.blocks)
+    size = float(np.max(np.abs(z)))
+    assert size < 0.01 * C
+    for start, bound in ((ys, lambda d: d <= 0.02 * size), (eq.y, lambda d: d > 0.3 * size)):
+        r = run_machine(ms, start, T, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
+                        dt_out=T / 8)
+        d = np.max(np.abs(ms.journal_positions(r.state[-1]) - ms.journal_positions(start)))
+        assert bound(d), (d, size)
