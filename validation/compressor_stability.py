@@ -427,6 +427,21 @@ def harmonic_work(modes: Modes, j: int) -> tuple[float, float]:
 
 
 # ---- judged checks --------------------------------------------------------------------------------
+def peaks(t: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(times, values) of the local maxima of a uniformly sampled signal x(t), each refined by the
+    parabola through the sample and its two neighbours (error ~ (omega dt)^2 / 12 of the period
+    for a sinusoid, 1e-6 T at 400 samples per period)."""
+    h = float(t[1] - t[0])
+    k = np.nonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
+    tp, xp = [], []
+    for m in k:
+        y1, y2, y3 = x[m - 1], x[m], x[m + 1]
+        d = 0.5 * (y1 - y3) / (y1 - 2 * y2 + y3)
+        tp.append(t[m] + d * h)
+        xp.append(y2 - 0.25 * (y1 - y3) * d)
+    return np.array(tp), np.array(xp)
+
+
 def free_decay(modes: Modes, j: int, periods: float = 4.0, per_period: int = 400) -> tuple[float, float]:
     """(log dec, frequency [rad/s]) of mode j from a time integration of M q'' + C q' + K q = 0
     started on the real part of its eigenvector (module docstring).
@@ -458,15 +473,7 @@ def free_decay(modes: Modes, j: int, periods: float = 4.0, per_period: int = 400
     for n in range(steps):
         y = lu_solve(lu, B @ y)
         x[n + 1] = y[i]
-    t = h * np.arange(steps + 1)
-    k = np.nonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:]))[0] + 1
-    tp, xp = [], []
-    for m in k:
-        y1, y2, y3 = x[m - 1], x[m], x[m + 1]
-        d = 0.5 * (y1 - y3) / (y1 - 2 * y2 + y3)
-        tp.append(t[m] + d * h)
-        xp.append(y2 - 0.25 * (y1 - y3) * d)
-    tp, xp = np.array(tp), np.array(xp)
+    tp, xp = peaks(h * np.arange(steps + 1), x)
     dec = float(np.mean(np.log(xp[:-1] / xp[1:])))
     freq = 2 * math.pi / float(np.mean(np.diff(tp)))
     return dec, freq
