@@ -83,10 +83,13 @@ def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: 
         raise InputError("unbalances", ms.unbalance_stations, "none: the statics are those of the "
                          "balanced machine (build the MachineSystem without unbalance)")
     lay = ms.layout
+    y = np.array(y0, dtype=float) if y0 is not None else None
+    if y is None or y.shape != (lay.size,) or not np.all(np.isfinite(y)):
+        raise InputError("y0", None if y0 is None else np.shape(y0),
+                         f"a finite machine state of shape ({lay.size},)")
     pos, acc = position_rows(lay)
     vel = np.setdiff1d(np.arange(lay.size), pos)
     scale = _position_scales(ms, pos)
-    y = np.array(y0, dtype=float)
     y[vel] = 0.0
     dy = np.empty(lay.size)
     jac = np.zeros((lay.size, lay.size))

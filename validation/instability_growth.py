@@ -54,14 +54,13 @@ import time
 
 import numpy as np
 
-from tpjb.linear.machine_statics import solve_machine_statics
 from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_machine
 from tpjb.validation.compressor_stability import modes_at, peaks
 from tpjb.validation.plots_instability import instability_growth_figures
 from tpjb.validation.study import StudyResult, check, study
-from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_case, machine_linear_start,
+from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_case, machine_equilibrium,
                                              machine_system)
 
 RPM = math.pi / 30.0
@@ -83,15 +82,15 @@ def transient_mode(case: str, speed: float):
     """Route 2: (system, equilibrium state, eigenvalue, eigenvector) of the rightmost oscillatory
     eigenvalue of the transient's Jacobian at its Newton equilibrium."""
     ms = machine_system(case, speed, cutoff_factor=CUTOFF_FACTOR)
-    st = solve_machine_statics(ms, machine_linear_start(ms, speed))
-    if not st.converged:
+    y, info = machine_equilibrium(case, speed, cutoff_factor=CUTOFF_FACTOR)
+    if not (info["converged"] and info["method"].startswith("Newton")):
         raise RuntimeError(f"{case} at {speed / RPM:.0f} rpm: machine statics did not converge")
     jac = np.zeros((ms.layout.size, ms.layout.size))
-    ms.jacobian_into(0.0, st.y, jac)
+    ms.jacobian_into(0.0, y, jac)
     lam, vec = np.linalg.eig(jac)
     osc = lam.imag > 1e-6 * np.abs(lam).max()
     k = int(np.argmax(np.where(osc, lam.real, -np.inf)))
-    return ms, st.y, complex(lam[k]), vec[:, k]
+    return ms, y, complex(lam[k]), vec[:, k]
 
 
 def _journal_map(ms) -> np.ndarray:
