@@ -120,8 +120,10 @@ def _cmd_simulate(args) -> int:
         return 2
     try:
         settle = units.to_si(args.settle, "time", "--settle")
+        p_cav = _cavitation_pressure(args)
         result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
-                            progress=not args.no_progress, settle_time=settle, start=args.start)
+                            progress=not args.no_progress, settle_time=settle, start=args.start,
+                            cavitation_pressure=p_cav)
     except SimulationError as exc:
         print(f"tpjb simulate: {exc}", file=sys.stderr)
         part = exc.partial
@@ -146,19 +148,35 @@ def _cmd_simulate(args) -> int:
 
 def _startup_one(job: tuple) -> tuple[str, str]:
     """Worker (own process): one unbalance level; returns (path written, error text or '')."""
-    case, amount, station, start, end, rate, cells, path, settle, resume = job
+    case, amount, station, start, end, rate, cells, path, settle, resume, p_cav = job
     from tpjb.nonlinear.errors import SimulationError
     from tpjb.validation.transient_setup import startup_run
 
     try:
         r = startup_run(case, amount, start, end, rate, station, cells, checkpoint=path,
-                        settle_time=settle, resume=resume)
+                        settle_time=settle, resume=resume, cavitation_pressure=p_cav)
     except SimulationError as exc:
         if exc.partial is not None and hasattr(exc.partial, "rev_time"):
             exc.partial.save(path)          # the message promises the partial results
         return path, str(exc)
     r.save(path)
     return path, ""
+
+
+def _cavitation_pressure(args) -> float | None:
+    """--cavitation-pressure in Pa (gauge), checked <= 0 here so that the message names the
+    option, not a field deep in the bearing model; None when not given."""
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.reference import units
+
+    if args.cavitation_pressure is None:
+        return None
+    p = units.to_si(args.cavitation_pressure, "pressure", "--cavitation-pressure")
+    if not p <= 0.0:
+        raise InputError("--cavitation-pressure", args.cavitation_pressure,
+                         "a gauge pressure <= 0 (e.g. '-14.7 psi': cavitation at absolute zero "
+                         "with the pad edges at ambient pressure)")
+    return p
 
 
 def _cmd_startup(args) -> int:
@@ -179,9 +197,10 @@ def _cmd_startup(args) -> int:
     ozin = 0.0254 * 0.028349523125
     labels = [f"{a / ozin:g} oz in" for a in amounts]
     settle = units.to_si(args.settle, "time", "--settle")
+    p_cav = _cavitation_pressure(args)
     jobs = [(args.case, a, station, start, end, rate, args.cells,
              os.path.join(args.out, f"startup_{args.case}_{a / ozin:g}ozin.npz"), settle,
-             args.resume)
+             args.resume, p_cav)
             for a in amounts]
     n_jobs = max(1, min(args.jobs or (os.cpu_count() or 1), len(jobs)))
     print(f"{len(jobs)} startup runs {start * 30 / math.pi:.0f} -> {end * 30 / math.pi:.0f} rpm "
@@ -254,6 +273,9 @@ def register(subparsers) -> None:
     p.add_argument("--start", choices=("synchronous", "rest"), default="synchronous",
                    help="initial state: the linear steady synchronous orbit (default) or rest at "
                         "the static equilibrium (unbalance as a step load)")
+    p.add_argument("--cavitation-pressure", default=None, metavar="P",
+                   help="what-if: replace every bearing's film cavitation pressure (gauge, <= 0), "
+                        "e.g. '-14.7 psi' (default: the case file's)")
     p.set_defaults(func=_cmd_simulate)
 
     p = subparsers.add_parser("startup", help="speed ramps of a machine case, one per unbalance")
@@ -270,4 +292,7 @@ def register(subparsers) -> None:
                    "the start speed (default 3s; stops earlier once converged)")
     p.add_argument("--resume", action="store_true",
                    help="continue interrupted runs from their checkpoint files in DIR")
+    p.add_argument("--cavitation-pressure", default=None, metavar="P",
+                   help="what-if: replace every bearing's film cavitation pressure (gauge, <= 0), "
+                        "e.g. '-14.7 psi' (default: the case file's)")
     p.set_defaults(func=_cmd_startup)

@@ -152,14 +152,27 @@ MACHINE_CUTOFF_FACTOR = 40.0
 _MEQ_CACHE: dict = {}
 
 
-def machine_case(case: str):
-    """The MachineCase of a machine case file (kind = 'machine')."""
+def machine_case(case: str, cavitation_pressure: float | None = None):
+    """The MachineCase of a machine case file (kind = 'machine'); `cavitation_pressure` [Pa, gauge,
+    <= 0], if given, replaces every bearing's p_cav (a what-if on the case's oil film: e.g. pad
+    edges at ambient pressure and cavitation at absolute zero, -101325 Pa)."""
+    import dataclasses
+
     from tpjb.reference import cases
 
     c = cases.load(case)
     if not hasattr(c, "machine"):
         raise InputError("case", case, "a machine case (kind = 'machine'), e.g. compressor_original")
-    return c
+    if cavitation_pressure is None:
+        return c
+    sups = []
+    for sup in c.machine.bearings:
+        if sup.bearing is not None:
+            lub = dataclasses.replace(sup.bearing.lubricant,
+                                      cavitation_pressure=float(cavitation_pressure))
+            sup = dataclasses.replace(sup, bearing=dataclasses.replace(sup.bearing, lubricant=lub))
+        sups.append(sup)
+    return dataclasses.replace(c, machine=dataclasses.replace(c.machine, bearings=tuple(sups)))
 
 
 def unbalance_at(case_obj, amount: float, station: str | int = "impeller", phase: float = 0.0):
@@ -175,14 +188,15 @@ def unbalance_at(case_obj, amount: float, station: str | int = "impeller", phase
 
 
 def machine_system(case: str, speed, unbalances=(), cells: int | None = None,
-                   cutoff_factor: float = MACHINE_CUTOFF_FACTOR):
+                   cutoff_factor: float = MACHINE_CUTOFF_FACTOR,
+                   cavitation_pressure: float | None = None):
     """MachineSystem of a machine case; speed [rad/s] or a ramp (omega_0, omega_1, alpha); modes
-    kept up to cutoff_factor x the top speed."""
+    kept up to cutoff_factor x the top speed; cavitation_pressure: see `machine_case`."""
     from tpjb.nonlinear.machine_system import MachineSystem
 
     top = float(np.max(np.atleast_1d(speed)[:2]))
-    return MachineSystem(machine_case(case).machine, speed, unbalances=unbalances, cells=cells,
-                         cutoff=cutoff_factor * top)
+    return MachineSystem(machine_case(case, cavitation_pressure).machine, speed,
+                         unbalances=unbalances, cells=cells, cutoff=cutoff_factor * top)
 
 
 def machine_linear_start(ms, speed: float) -> np.ndarray | None:
@@ -237,7 +251,8 @@ def machine_linear_start(ms, speed: float) -> np.ndarray | None:
 def machine_equilibrium(case: str, speed: float, cells: int | None = None,
                         settle_tol: float = 1e-5, max_time: float = 3.0,
                         top_speed: float | None = None,
-                        cutoff_factor: float = MACHINE_CUTOFF_FACTOR) -> tuple[np.ndarray, dict]:
+                        cutoff_factor: float = MACHINE_CUTOFF_FACTOR,
+                        cavitation_pressure: float | None = None) -> tuple[np.ndarray, dict]:
     """Static equilibrium of a machine case at constant `speed` [rad/s] without unbalance.
 
     First Newton on the transient's own statics (`tpjb.linear.machine_statics`) from the linear
@@ -250,17 +265,17 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
     (a dry pad, whose film carries nothing, has no tilt stiffness and may keep drifting).
     `info["converged"]` says whether either did. `top_speed` and `cutoff_factor` set the modal
     cut-off (cutoff_factor x top speed), so that the state vector matches the run's. Cached per
-    (case, speed, cells, top_speed, cutoff_factor)."""
+    (case, speed, cells, top_speed, cutoff_factor, cavitation_pressure)."""
     from tpjb.nonlinear.runs import run_machine
 
-    key = (case, speed, cells, top_speed, cutoff_factor, max_time)
+    key = (case, speed, cells, top_speed, cutoff_factor, max_time, cavitation_pressure)
     if key in _MEQ_CACHE:
         y, info = _MEQ_CACHE[key]
         return y.copy(), dict(info)
     cutoff_speed = speed if top_speed is None else top_speed
     from tpjb.nonlinear.machine_system import MachineSystem
 
-    mach = machine_case(case).machine
+    mach = machine_case(case, cavitation_pressure).machine
     ms = MachineSystem(mach, speed, cells=cells, cutoff=cutoff_factor * cutoff_speed)
     y = machine_linear_start(ms, speed)
     start = "linear statics" if y is not None else "centred rotor"
@@ -321,16 +336,18 @@ def _run_recorded(ms, y0, t_end: float, metadata: dict, **kwargs):
 def startup_run(case: str, unbalance: float, start: float, end: float, rate: float,
                 station="impeller", cells: int | None = None, progress: bool = False,
                 checkpoint: str | None = None, settle_time: float = 3.0,
-                resume: bool = False):
+                resume: bool = False, cavitation_pressure: float | None = None,
+                cutoff_factor: float = MACHINE_CUTOFF_FACTOR):
     """Speed ramp start -> end [rad/s] at `rate` [rad/s^2] with `unbalance` [kg m] at `station`,
     from the static equilibrium at the start speed; `checkpoint` is written as the run goes and,
-    with `resume`, an existing one is continued. Returns a MachineResult."""
-
+    with `resume`, an existing one is continued; cavitation_pressure: see `machine_case`; modes
+    kept up to cutoff_factor x the top speed. Returns a MachineResult."""
     c = machine_case(case)
     unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
     y0, info = machine_equilibrium(case, start, cells, top_speed=max(start, end),
-                                   max_time=settle_time)
-    ms = machine_system(case, (start, end, rate), unb, cells)
+                                   max_time=settle_time, cutoff_factor=cutoff_factor,
+                                   cavitation_pressure=cavitation_pressure)
+    ms = machine_system(case, (start, end, rate), unb, cells, cutoff_factor, cavitation_pressure)
     t_end = abs(end - start) / rate
     # records every 1/8 top-speed period (the per-revolution statistics see every step);
     # checkpoints after each twentieth of the ramp
@@ -342,13 +359,14 @@ def startup_run(case: str, unbalance: float, start: float, end: float, rate: flo
 def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
                station="impeller", cells: int | None = None, progress: bool = False,
                cutoff_factor: float = MACHINE_CUTOFF_FACTOR, settle_time: float = 3.0,
-               start: str = "synchronous"):
+               start: str = "synchronous", cavitation_pressure: float | None = None):
     """Constant-speed run with `unbalance` [kg m] at `station` at `speed` [rad/s], for
     `revolutions`. start = "synchronous": from the linear steady synchronous state about the
     static equilibrium (`tpjb.linear.machine_statics.synchronous_state`: the run begins on the
     linearised machine's periodic orbit), falling back to rest if that state puts a film at
     h <= 0; "rest": from the static equilibrium, the unbalance applied as a step at t = 0.
-    Returns a MachineResult; metadata["initial_state"]["start"] says which start was used."""
+    cavitation_pressure: see `machine_case`. Returns a MachineResult;
+    metadata["initial_state"]["start"] says which start was used."""
     from tpjb.linear.machine_statics import synchronous_state
 
     if start not in ("synchronous", "rest"):
@@ -356,11 +374,11 @@ def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
     c = machine_case(case)
     unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
     y0, info = machine_equilibrium(case, speed, cells, cutoff_factor=cutoff_factor,
-                                   max_time=settle_time)
-    ms = machine_system(case, speed, unb, cells, cutoff_factor)
+                                   max_time=settle_time, cavitation_pressure=cavitation_pressure)
+    ms = machine_system(case, speed, unb, cells, cutoff_factor, cavitation_pressure)
     info["start"] = "rest (static equilibrium, unbalance applied at t = 0)"
     if start == "synchronous" and unb:
-        balanced = machine_system(case, speed, (), cells, cutoff_factor)
+        balanced = machine_system(case, speed, (), cells, cutoff_factor, cavitation_pressure)
         ys = synchronous_state(ms, balanced, y0)
         if ms.rhs_into(0.0, ys, np.empty_like(ys)) == 0:
             y0 = ys

@@ -61,3 +61,27 @@ def test_startup_command_two_levels_in_parallel(tmp_path, capsys):
     files = sorted(p.name for p in tmp_path.iterdir())
     assert "startup_response.png" in files and "startup_summary.png" in files
     assert sum(f.endswith(".npz") for f in files) == 2
+
+
+def test_simulate_cavitation_what_if_reaches_every_bearing(tmp_path, capsys):
+    """--cavitation-pressure replaces p_cav in every bearing model of the run, and the result file
+    records it (self-describing input)."""
+    import json
+
+    out = tmp_path / "sim.npz"
+    code = main(["simulate", "compressor_alternate", "--speed", "6300rpm", "--unbalance",
+                 "5 oz*in @ impeller", "--revolutions", "2", "--cells", "12", "--out", str(out),
+                 "--no-progress", "--settle", "0.1s", "--cavitation-pressure", "-14.7 psi"])
+    assert code == 0
+    r = MachineResult.load(out)
+    text = json.dumps(r.metadata["input"]) if not isinstance(r.metadata["input"], str) else r.metadata["input"]
+    # -14.7 psi = -101352.9 Pa (1 psi = 6894.757 Pa), once per bearing
+    assert text.count("-101352.9") == 2, text[:400]
+
+
+def test_cavitation_what_if_rejects_a_positive_pressure(capsys):
+    code = main(["simulate", "compressor_alternate", "--speed", "6300rpm", "--unbalance",
+                 "5 oz*in @ impeller", "--no-progress", "--cavitation-pressure", "2 psi"])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert "--cavitation-pressure" in err and "<= 0" in err
