@@ -14,7 +14,7 @@ def quick(name):
 
 
 @pytest.mark.parametrize("name", ["step-convergence", "solve-ivp-crosscheck", "table1-orbits",
-                                  "linear-vs-nonlinear"])
+                                  "linear-vs-nonlinear", "startup-vs-linear"])
 def test_quick_study_passes(name):
     assert name in available()
     r = quick(name)
@@ -70,3 +70,13 @@ def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
         assert np.allclose(jp[b], eq.journal, atol=1e-6 * sup.bearing.set_clearance)
         off, n = ms.layout.pad_offsets[b], ms.layout.pad_counts[b]
         assert np.allclose(y[off:off + 4 * n].reshape(n, 4)[:, 0], eq.xi)
+
+
+def test_startup_ramp_lag_shrinks_with_the_rate():
+    """The ramp's departure from the linear response is a lag that halves with the rate: the
+    half-rate error is below the full-rate one at each bearing (the judged order check is in the
+    study; this is the per-bearing monotonicity behind it)."""
+    r = quick("startup-vs-linear")
+    for b in ("coupling_end", "impeller_end"):
+        assert r.metrics[f"err_half_{b}"] < r.metrics[f"err_rate_{b}"]
+        assert r.metrics[f"err_extrapolated_{b}"] < r.metrics[f"err_half_{b}"]
