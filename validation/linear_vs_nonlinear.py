@@ -31,10 +31,14 @@ reached. ``onset_5pct_amplitude_only_orbit_pct`` uses the amplitude ratio alone:
 monotonic (film stiffening and pivot softening partly cancel in the amplitude while the phase
 keeps drifting), which is why the complex difference is the onset measure.
 
-Compressor (case `compressor_alternate`: reduced rotor, alternate bearings; the original bearings'
-lightly loaded coupling end cannot be run, see `tpjb.validation.transient_setup`): 2 oz in at the
-impeller, five speeds 2000 ... 6300 rpm. The machine transient starts at its static equilibrium
-(settle) and runs 2 s (the slowest rotor-casing mode rings down to < 1e-3 of the orbit); the
+Compressor, two configurations. (a) `compressor_alternate` (reduced rotor, alternate bearings):
+2 oz in at the impeller, five speeds 2000 ... 6300 rpm. (b) `compressor_original` (original rotor
+and bearings), 1 oz in, five speeds 2000 ... 4000 rpm, below its instability onset (4133 rpm,
+study `instability-growth`): its coupling-end bottom pads are dry (fully cavitated film, no tilt
+stiffness), so this checks the transient against the linear model where pads carry nothing. The
+machine transient (`transient_setup.steady_run`) starts on the linearised machine's synchronous
+orbit about its Newton static equilibrium and runs `run_time` (2 s for (a), 1 s for (b); the
+synchronous start leaves only the nonlinear remainder to ring down: ``last_rev_change``); the
 synchronous component of each journal's motion over the last revolution (64 phase-locked samples)
 is compared with `tpjb.linear.statespace.unbalance_response` of the full FE rotor + casing with
 each bearing as the Schur-reduced pad-DOF impedance Z_r(Omega) of `tpjb.linear.coefficients`
@@ -43,9 +47,9 @@ load the transient's films carry. Modal cut-off of the transient: 80 x top speed
 3 x, the coupling-end response is off by ~90 %, see ``transient_setup.MACHINE_CUTOFF_FACTOR``).
 Judged with the same tolerances: ``compressor_amp_err_max`` (0.02), ``compressor_phase_err_max_deg``
 (2 deg), ``compressor_mean_err_max`` (0.01: transient journal position vs the linear bearing
-equilibrium under the same load).
-quick: three Table-1 speeds and the onset sweep on four loads; the compressor part only in the
-full study (about two minutes).
+equilibrium under the same load), and ``original_*`` likewise for (b).
+quick: three Table-1 speeds and the onset sweep on four loads, (a) at 3000 and 6300 rpm and (b) at
+3000 and 4000 rpm with 0.5 s runs.
 """
 
 from __future__ import annotations
@@ -193,7 +197,8 @@ def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125
     return rows
 
 
-@study("linear-vs-nonlinear", "Small-amplitude transient orbit vs linear pad-DOF frequency response (Table-1)")
+@study("linear-vs-nonlinear", "Small-amplitude transient orbit vs linear pad-DOF frequency response "
+       "(Table-1 bearing; compressor with alternate and with original bearings)")
 def run(quick: bool = False) -> StudyResult:
     speeds = (1800, 3600, 5400) if quick else (1800, 2700, 3600, 4500, 5400)
     rows = [compare(s * RPM, quick=quick) for s in speeds]
@@ -215,17 +220,24 @@ def run(quick: bool = False) -> StudyResult:
     metrics["onset_5pct_amplitude_only_orbit_pct"] = _onset(sweep, 0.05, "amp")
     table = [{"kind": "speeds", **r} for r in rows] + [{"kind": "load sweep 3600 rpm", **r}
                                                         for r in sweep]
-    if not quick:
-        crow = [row for sp in (2000, 3000, 4000, 5000, 6300) for row in compressor_compare(sp * RPM)]
-        metrics["compressor_amp_err_max"] = max(max(abs(r["amp_err_x"]), abs(r["amp_err_y"]))
-                                                for r in crow)
-        metrics["compressor_phase_err_max_deg"] = max(
+    ozin = 0.0254 * 0.028349523125
+    configs = (("compressor", "compressor_alternate", 2 * ozin,
+                (3000, 6300) if quick else (2000, 3000, 4000, 5000, 6300)),
+               ("original", "compressor_original", 1 * ozin,
+                (3000, 4000) if quick else (2000, 2500, 3000, 3500, 4000)))
+    for tag, case, amount, cspeeds in configs:
+        run_time = 0.5 if quick else (2.0 if tag == "compressor" else 1.0)
+        crow = [row for sp in cspeeds for row in compressor_compare(sp * RPM, amount, case, run_time)]
+        metrics[f"{tag}_amp_err_max"] = max(max(abs(r["amp_err_x"]), abs(r["amp_err_y"]))
+                                            for r in crow)
+        metrics[f"{tag}_phase_err_max_deg"] = max(
             max(abs(r["phase_err_x_deg"]), abs(r["phase_err_y_deg"])) for r in crow)
-        metrics["compressor_mean_err_max"] = max(r["mean_err"] for r in crow)
-        metrics["compressor_orbit_pct_max"] = max(r["orbit_nl_pct"] for r in crow)
-        tolerances.update(compressor_amp_err_max=0.02, compressor_phase_err_max_deg=2.0,
-                          compressor_mean_err_max=0.01)
-        table += [{"kind": "compressor", **r} for r in crow]
+        metrics[f"{tag}_mean_err_max"] = max(r["mean_err"] for r in crow)
+        metrics[f"{tag}_orbit_pct_max"] = max(r["orbit_nl_pct"] for r in crow)
+        metrics[f"{tag}_last_rev_change_max"] = max(r["last_rev_change"] for r in crow)
+        tolerances.update({f"{tag}_amp_err_max": 0.02, f"{tag}_phase_err_max_deg": 2.0,
+                           f"{tag}_mean_err_max": 0.01})
+        table += [{"kind": case, **r} for r in crow]
     passed, msg = check(metrics, tolerances)
     return StudyResult("linear-vs-nonlinear", passed, metrics=metrics, tolerances=tolerances,
                        table=table, message=msg)
