@@ -294,7 +294,8 @@ class MachineResult:
         return cls(**arrays, metadata=meta)
 
 
-def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3) -> dict:
+def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3,
+                   jump_window: int = 3) -> dict:
     """Per-revolution response of one bearing against speed, and its summary.
 
     Per revolution (arrays, n_rev): speed [rad/s]; peak = largest journal radius relative to the
@@ -307,7 +308,11 @@ def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3) 
     unloaded_time_fraction (of the whole run, any pad), unloaded_speed_fraction (fraction of the
     swept speed range in which some pivot of this bearing unloads), jumps: list of (speed,
     half_pp before, after) where half_pp falls by more than `jump_drop` (fraction) from one
-    revolution to the next.
+    revolution to the next AND stays down: the largest half_pp of the `jump_window` revolutions
+    from the drop on is below (1 - jump_drop) times the largest of the `jump_window` before it.
+    The persistence test keeps a sub-synchronous whirl, whose beating makes half_pp swing from
+    one revolution to the next at a steady level, from counting as jumps; a drop within the last
+    jump_window - 1 revolutions of the run cannot be confirmed and is not listed.
     """
     rj = result.rev_journal[:, bearing]
     ok = np.isfinite(rj[:, 0]) & (rj[:, 0] > -np.inf) & (result.rev_time >= 0)
@@ -324,9 +329,16 @@ def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3) 
     dsp = np.abs(np.diff(np.append(sp, sp[-1]))) if sp.size else sp
     span = float(np.abs(sp[-1] - sp[0])) if sp.size > 1 else 0.0
     jumps = []
-    for i in range(1, half_pp.size):
+    k = max(1, int(jump_window))
+    i = 1
+    while i < half_pp.size - k + 1:                # a drop needs k revolutions to show it lasts
         if half_pp[i - 1] > 0 and half_pp[i] < (1.0 - jump_drop) * half_pp[i - 1]:
-            jumps.append((float(sp[i]), float(half_pp[i - 1]), float(half_pp[i])))
+            before = half_pp[max(0, i - k):i].max()
+            if half_pp[i:i + k].max() < (1.0 - jump_drop) * before:
+                jumps.append((float(sp[i]), float(half_pp[i - 1]), float(half_pp[i])))
+                i += k                             # one level drop is one jump
+                continue
+        i += 1
     i_pk = int(np.argmax(half_pp)) if half_pp.size else 0
     return {
         "speed": sp, "peak": rj[:, 0], "half_pp": half_pp, "dynamic_load": dyn,

@@ -64,14 +64,14 @@ def test_half_peak_to_peak_of_circle_and_ellipse():
 
 def synthetic_machine_result(n_rev=10):
     """Two bearings (2 and 3 pads); revolution i at speed 100 + 10 i rad/s, 0.1 s long; journal 0
-    half pk-pk rises linearly then drops by half at revolution 6; pad 0 of bearing 0 unloaded for
-    0.02 s in revolutions 3 and 4."""
+    half pk-pk rises linearly to 6 at revolution 5, then drops to 3 and stays there (a jump);
+    pad 0 of bearing 0 unloaded for 0.02 s in revolutions 3 and 4."""
     from tpjb.nonlinear.results import MachineResult
 
     nb, npad = 2, 5
     rj = np.zeros((n_rev, nb, 9))
     amp = np.array([1.0 + i for i in range(n_rev)])
-    amp[6:] *= 0.5
+    amp[6:] = 3.0
     rj[:, :, 0] = amp[:, None]
     rj[:, :, 1], rj[:, :, 2] = -amp[:, None], amp[:, None]            # x min/max
     rj[:, :, 3], rj[:, :, 4] = -0.5 * amp[:, None], 0.5 * amp[:, None]
@@ -96,10 +96,10 @@ def test_speed_response_summary_of_a_known_history():
     s = speed_response(r, 0, jump_drop=0.3)
     # the last revolution is dropped (cut by the end of the run): 9 revolutions remain
     assert s["speed"].tolist() == (100.0 + 10.0 * np.arange(9)).tolist()
-    assert np.allclose(s["half_pp"], np.r_[1.0 + np.arange(6), 0.5 * (7.0 + np.arange(3))])
+    assert np.allclose(s["half_pp"], np.r_[1.0 + np.arange(6), 3.0, 3.0, 3.0])
     assert s["peak_speed"] == 150.0 and s["peak_half_pp"] == 6.0
     assert s["peak_dynamic_load"] == pytest.approx(4.0)             # (5 - (-3)) / 2
-    assert s["jumps"] == [(160.0, 6.0, 3.5)]
+    assert s["jumps"] == [(160.0, 6.0, 3.0)]
     # pad 0 unloaded in 2 of 9 revolutions of 0.1 s: time fraction 0.2/0.9; speed range: those
     # revolutions sweep 2 x 10 of the 80 rad/s range
     assert s["unloaded_time_fraction"] == pytest.approx(0.2 / 0.9)
@@ -115,3 +115,23 @@ def test_machine_result_round_trip(tmp_path):
     back = MachineResult.load(r.save(tmp_path / "m"))
     assert np.array_equal(back.rev_journal, r.rev_journal) and back.bearings == ["a", "b"]
     assert back.pad_slice(1) == slice(2, 5)
+
+
+def test_beating_at_a_steady_level_is_not_a_jump():
+    """A sub-synchronous whirl on top of the synchronous orbit makes half pk-pk alternate between
+    two levels 40 % apart from one revolution to the next: no jump (the level does not drop), while
+    the same swing followed by a lasting drop is one."""
+    from tpjb.nonlinear.results import speed_response
+
+    r = synthetic_machine_result(n_rev=21)
+    beat = np.where(np.arange(21) % 2 == 0, 1.0, 0.6)
+    rj = r.rev_journal
+    rj[:, :, 1], rj[:, :, 2] = -beat[:, None], beat[:, None]
+    rj[:, :, 3], rj[:, :, 4] = -0.5 * beat[:, None], 0.5 * beat[:, None]
+    assert speed_response(r, 0, jump_drop=0.3)["jumps"] == []
+    beat[12:] *= 0.4
+    rj[:, :, 1], rj[:, :, 2] = -beat[:, None], beat[:, None]
+    jumps = speed_response(r, 0, jump_drop=0.3)["jumps"]
+    # the level falls between revolutions 10 and 12; in a beating signal the first low
+    # revolution (11 or 12) marks it, and one level drop is reported once
+    assert len(jumps) == 1 and jumps[0][0] in (100.0 + 10.0 * 11, 100.0 + 10.0 * 12)
