@@ -81,6 +81,7 @@ loss (journal shear of the film backend), Sommerfeld number S = (R/C_b)^2 mu N L
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -110,7 +111,8 @@ class EquilibriumResult:
     from the pivot; h_min: per pad [m]; peak_pressure: per pad [Pa]; power_loss: per pad [W];
     residual: the largest scaled residual (|R_i| / tolerance scale); load_residual: |sum F + W| [N];
     load_scale W_s [N]; iterations: Newton iterations (all stages); evaluations: bearing-film
-    calls (all stages, Jacobians included); continuation_steps: load steps used (1 = direct);
+    calls (all stages, Jacobians included); continuation_steps: load steps used (1 = direct;
+    the suction continuation of `solve_equilibrium` adds its p_cav steps);
     film: backend name.
     """
 
@@ -554,6 +556,9 @@ def _as_load(load) -> np.ndarray:
     return w
 
 
+CAVITATION_STEPS = (0.0, 0.25, 0.5, 0.75)     # fractions of p_cav for the suction continuation
+
+
 def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,
                       system: BearingSystem | None = None, tol: float = 1e-9,
                       min_film_floor: float | None = None, max_iter: int = 40,
@@ -567,7 +572,37 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
     cap in natural scales; jac_step: relative central-difference step of the Jacobian. start: a DOF
     vector to start from (e.g. the previous speed's q). Raises InputError for bad input and
     EquilibriumError when no equilibrium is found.
+
+    Film suction (finite p_cav < 0) without a start: if the direct solve fails, continuation in
+    the cavitation pressure, p_cav x (0, 0.25, 0.5, 0.75, 1), each step warm-started from the one
+    before (`CAVITATION_STEPS`). A cold start is hard there because a pad pulled by suction lifts
+    off its pivot and floats, an equilibrium Newton cannot find from a seated pad; the p_cav = 0
+    solution is a seated one next to it. The intermediate steps use `film_backend` (a given
+    `system` only for the last one: they only provide its start).
     """
+    kwargs = dict(film_backend=film_backend, tol=tol, min_film_floor=min_film_floor,
+                  max_iter=max_iter, max_step=max_step, jac_step=jac_step)
+    try:
+        return _solve_equilibrium(bearing, speed, load, system=system, start=start, **kwargs)
+    except EquilibriumError:
+        p_cav = bearing.lubricant.cavitation_pressure if isinstance(bearing, Bearing) else 0.0
+        if not (start is None and math.isfinite(p_cav) and p_cav < 0):
+            raise
+    q = None
+    for f in CAVITATION_STEPS:
+        lub = dataclasses.replace(bearing.lubricant, cavitation_pressure=f * p_cav)
+        step = dataclasses.replace(bearing, lubricant=lub)
+        q = _solve_equilibrium(step, speed, load, start=q, **kwargs).q
+    res = _solve_equilibrium(bearing, speed, load, system=system, start=q, **kwargs)
+    return dataclasses.replace(res, continuation_steps=res.continuation_steps + len(CAVITATION_STEPS))
+
+
+def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,
+                       system: BearingSystem | None = None, tol: float = 1e-9,
+                       min_film_floor: float | None = None, max_iter: int = 40,
+                       max_step: float = 0.3, jac_step: float = 1e-5,
+                       start: np.ndarray | None = None) -> EquilibriumResult:
+    """One solve of `solve_equilibrium` (same arguments), without the suction continuation."""
     if not isinstance(bearing, Bearing):
         raise InputError("bearing", bearing, "a tpjb.nonlinear.bearing.Bearing")
     if not (isinstance(speed, (int, float, np.floating)) and math.isfinite(speed) and speed > 0):

@@ -96,6 +96,30 @@ def test_suction_lifts_unloaded_pads_off_their_pivots():
     assert r.load_residual <= 1e-9 * 20000.0
 
 
+def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
+    """The original compressor's coupling end (145 lbf up, zero preload) with suction down to
+    absolute zero (p_cav = -1 atm): a cold Newton start fails (its dry bottom pads lift off and
+    float), the continuation in p_cav finds it. Checked like the Table-1 case: load carried to
+    1e-9, every pad's film moment and pivot balance to 1e-9 of the load, lifted pads unloaded."""
+    bc = cases.load("compressor_original_bearings")
+    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-101325.0)
+    b = dataclasses.replace(bc.bearings["coupling_end"], lubricant=lub)
+    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
+    with pytest.raises(eqm.EquilibriumError):
+        eqm._solve_equilibrium(b, speed, w)
+    r = eqm.solve_equilibrium(b, speed, w)
+    assert r.continuation_steps > len(eqm.CAVITATION_STEPS)
+    wn = np.linalg.norm(w)
+    assert r.load_residual <= 1e-9 * wn
+    sysm = BearingSystem(b)
+    out, status = sysm.film(speed, r.q)
+    assert status == film.STATUS_OK
+    f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
+    np.testing.assert_allclose(out[:, film.OUT_FR], f_piv, rtol=0, atol=1e-9 * wn)
+    assert np.max(np.abs(out[:, film.OUT_M])) <= 1e-9 * wn * sysm.arm
+    assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
+
+
 def test_no_equilibrium_is_a_clear_error():
     with pytest.raises(eqm.EquilibriumError, match=r"'example'.*3600 rpm.*-2e\+07") as info:
         eqm.solve_equilibrium(B, SPEED, (0.0, -2e7))
