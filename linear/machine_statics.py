@@ -20,9 +20,13 @@ carries no pressure and whose pivot is unloaded has a zero column (its tilt is i
 the step is the minimum-norm least-squares solution, which leaves such a pad where it is.
 Steps are globalised by halving until the residual norm falls and no film touches (h <= 0).
 
-Residual scale. The acceleration rows mix modal, casing and pad units; convergence is judged on
-positions: the last Newton step below `step_tol` C_b (lengths) and C_b / (R + t) (tilts), with the
-residual norm below `residual_tol` of the starting residual norm.
+Residual scale. The acceleration rows mix modal, casing and pad units; each is converted to a
+linear acceleration at the bearings (a modal row times the largest journal entry of its shape, a
+tilt row times the pivot arm R + t; translations as they are). Converged: the last Newton step
+below `step_tol` C_b (lengths) and C_b / (R + t) (tilts), and the residual either below
+`residual_tol` of the starting one or, in absolute terms, every converted acceleration below
+`accel_tol` g (a force imbalance of that fraction of each part's own weight; the start can be so
+close already, e.g. the bearing-by-bearing linear statics, that a relative drop means nothing).
 
 Linearisation. `jacobian_eigenvalues` returns the eigenvalues of the full first-order Jacobian
 dy'/dy at the equilibrium: the transient's own small-motion dynamics. Its rightmost pair is the
@@ -64,6 +68,17 @@ def position_rows(layout) -> tuple[np.ndarray, np.ndarray]:
     return np.array(pos, dtype=np.int64), np.array(acc, dtype=np.int64)
 
 
+def _acceleration_scales(ms, acc: np.ndarray) -> np.ndarray:
+    """Factors turning each acceleration row into a linear acceleration at the bearings [m/s^2]."""
+    lay = ms.layout
+    m = lay.n_modes
+    f = np.ones(lay.size)
+    f[m:2 * m] = np.max(np.abs(ms.phij), axis=(0, 1))
+    for blk, off, n in zip(ms.blocks, lay.pad_offsets, lay.pad_counts):
+        f[off + 3:off + 4 * n:4] = blk.film.arm
+    return f[acc]
+
+
 def _position_scales(ms, pos: np.ndarray) -> np.ndarray:
     """Natural scale of every position: C_b for lengths, C_b / (R + t) for pad tilts."""
     lay = ms.layout
@@ -74,8 +89,11 @@ def _position_scales(ms, pos: np.ndarray) -> np.ndarray:
     return scale[pos]
 
 
+GRAVITY = 9.80665
+
+
 def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: float = 1e-9,
-                          residual_tol: float = 1e-7) -> MachineStatics:
+                          residual_tol: float = 1e-7, accel_tol: float = 1e-9) -> MachineStatics:
     """Newton on the machine statics r(p) = 0 (module docstring) from the state y0 (its
     velocities are ignored); ms must carry no unbalance. Never raises on non-convergence:
     `converged` says whether it did."""
@@ -90,6 +108,7 @@ def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: 
     pos, acc = position_rows(lay)
     vel = np.setdiff1d(np.arange(lay.size), pos)
     scale = _position_scales(ms, pos)
+    a_scale = _acceleration_scales(ms, acc)
     y[vel] = 0.0
     dy = np.empty(lay.size)
     jac = np.zeros((lay.size, lay.size))
@@ -104,6 +123,11 @@ def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: 
         return MachineStatics(y, False, 0, np.inf, np.inf)
     r0 = max(float(np.linalg.norm(r)), 1e-300)
     step = np.inf
+
+    def done(res):
+        return step < step_tol and (np.linalg.norm(res) < residual_tol * r0
+                                    or np.max(np.abs(res) * a_scale) <= accel_tol * GRAVITY)
+
     for it in range(1, max_iter + 1):
         ms.jacobian_into(t, y, jac)
         a = jac[np.ix_(acc, pos)] * scale            # columns in natural scales
@@ -117,11 +141,12 @@ def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: 
                 accepted = True
                 break
             lam *= 0.5
-        if not accepted:
-            break
+        if not accepted:                      # no descent left: converged only if already there
+            step = float(np.max(np.abs(dp)))
+            return MachineStatics(y, bool(done(r)), it, float(np.linalg.norm(r) / r0), step)
         y, r = trial, rt
         step = float(np.max(np.abs(lam * dp)))
-        if step < step_tol and np.linalg.norm(r) < residual_tol * r0:
+        if done(r):
             return MachineStatics(y, True, it, float(np.linalg.norm(r) / r0), step)
     return MachineStatics(y, False, max_iter, float(np.linalg.norm(r) / r0), step)
 
