@@ -78,19 +78,29 @@ def linear_mode(machine, speed: float) -> complex:
     return complex(md.lam[md.order()[0]])
 
 
-def transient_mode(case: str, speed: float):
+def transient_mode(case: str, speed: float, cavitation_pressure: float | None = None):
     """Route 2: (system, equilibrium state, eigenvalue, eigenvector) of the rightmost oscillatory
-    eigenvalue of the transient's Jacobian at its Newton equilibrium."""
-    ms = machine_system(case, speed, cutoff_factor=CUTOFF_FACTOR)
-    y, info = machine_equilibrium(case, speed, cutoff_factor=CUTOFF_FACTOR)
+    eigenvalue of the transient's Jacobian at its Newton equilibrium (cavitation_pressure: the
+    `transient_setup.machine_case` what-if)."""
+    ms = machine_system(case, speed, cutoff_factor=CUTOFF_FACTOR,
+                        cavitation_pressure=cavitation_pressure)
+    y, info = machine_equilibrium(case, speed, cutoff_factor=CUTOFF_FACTOR,
+                                  cavitation_pressure=cavitation_pressure)
     if not (info["converged"] and info["method"].startswith("Newton")):
         raise RuntimeError(f"{case} at {speed / RPM:.0f} rpm: machine statics did not converge")
+    lam, vec = rightmost_mode(ms, y)
+    return ms, y, lam, vec
+
+
+def rightmost_mode(ms, y) -> tuple[complex, np.ndarray]:
+    """(eigenvalue, eigenvector) of the transient's Jacobian at y with the largest real part among
+    the oscillatory ones (Im > 1e-6 of the largest |lambda|: leaves out the exact zeros of dry pads)."""
     jac = np.zeros((ms.layout.size, ms.layout.size))
     ms.jacobian_into(0.0, y, jac)
     lam, vec = np.linalg.eig(jac)
     osc = lam.imag > 1e-6 * np.abs(lam).max()
     k = int(np.argmax(np.where(osc, lam.real, -np.inf)))
-    return ms, y, complex(lam[k]), vec[:, k]
+    return complex(lam[k]), vec[:, k]
 
 
 def _journal_map(ms) -> np.ndarray:

@@ -155,27 +155,31 @@ def _onset(rows, level, key="vector_err"):
 
 def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125,
                        case: str = "compressor_alternate", run_time: float = 2.0,
-                       cutoff_factor: float = 80.0) -> list[dict]:
+                       cutoff_factor: float = 80.0,
+                       cavitation_pressure: float | None = None) -> list[dict]:
     """Per bearing: transient vs linear synchronous journal response at `speed` [rad/s] for an
-    impeller unbalance `amount` [kg m] (see module docstring)."""
+    impeller unbalance `amount` [kg m] (see module docstring); cavitation_pressure: the
+    `transient_setup.machine_case` what-if, applied to both routes."""
     from tpjb.linear.coefficients import bearing_coefficients
     from tpjb.linear.statespace import unbalance_response
     from tpjb.validation.transient_setup import (machine_case, machine_equilibrium,
                                                  machine_system, steady_run, unbalance_at)
 
-    y0, _ = machine_equilibrium(case, speed, cutoff_factor=cutoff_factor)
-    quiet = machine_system(case, speed, (), None, cutoff_factor)
+    p_cav = cavitation_pressure
+    y0, _ = machine_equilibrium(case, speed, cutoff_factor=cutoff_factor, cavitation_pressure=p_cav)
+    quiet = machine_system(case, speed, (), None, cutoff_factor, p_cav)
     quiet.rhs(0.0, y0)
     loads = [-blk.force[:2].copy() for blk in quiet.blocks]
     journals = quiet.journal_positions(y0)
-    mc = machine_case(case)
+    mc = machine_case(case, p_cav)
     mach = mc.machine
     points = [bearing_coefficients(sup.bearing, speed, w) for sup, w in zip(mach.bearings, loads)]
     unb = unbalance_at(mc, amount)
     lin = unbalance_response(mach, [unb], [speed],
                              impedance=lambda w: [p.full.reduced_impedance(w) for p in points])
     revs = max(20, int(run_time * speed / (2 * math.pi)))
-    r = steady_run(case, amount, speed, revs, cutoff_factor=cutoff_factor)
+    r = steady_run(case, amount, speed, revs, cutoff_factor=cutoff_factor,
+                   cavitation_pressure=p_cav)
     s = 64
     ph = np.exp(-1j * speed * r.t[-s:])
     ph0 = np.exp(-1j * speed * r.t[-2 * s:-s])

@@ -1,6 +1,7 @@
 """The quick transient studies pass, with every judged metric within its tolerance."""
 
 import functools
+import math
 
 import pytest
 
@@ -14,7 +15,8 @@ def quick(name):
 
 
 @pytest.mark.parametrize("name", ["step-convergence", "solve-ivp-crosscheck", "table1-orbits",
-                                  "linear-vs-nonlinear", "startup-vs-linear"])
+                                  "linear-vs-nonlinear", "startup-vs-linear",
+                                  "compressor-suction"])
 def test_quick_study_passes(name):
     assert name in available()
     r = quick(name)
@@ -50,8 +52,6 @@ def test_linear_vs_nonlinear_quick_reports_onsets():
 def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
     """The machine start state puts every journal (relative to its housing) where that bearing's
     linear static equilibrium under the rotor-weight load puts it, pads included."""
-    import math
-
     import numpy as np
 
     from tpjb.linear.equilibrium import solve_equilibrium
@@ -80,3 +80,15 @@ def test_startup_ramp_lag_shrinks_with_the_rate():
     for b in ("coupling_end", "impeller_end"):
         assert r.metrics[f"err_half_{b}"] < r.metrics[f"err_rate_{b}"]
         assert r.metrics[f"err_extrapolated_{b}"] < r.metrics[f"err_half_{b}"]
+
+
+def test_suction_changes_the_original_compressor_run_at_6300_rpm():
+    """The study's reported outcome is internally consistent: each steady run either ran its
+    revolutions or stopped early, and a run that stopped ended at a film of (nearly) zero."""
+    r = quick("compressor-suction")
+    for tag in ("pcav0atm", "pcavm1atm"):
+        stopped = r.metrics[f"steady20_stopped_{tag}"] == 1.0
+        revs = r.metrics[f"steady20_revolutions_{tag}"]
+        assert (revs < 30 - 1e-6) if stopped else math.isclose(revs, 30, rel_tol=1e-6)
+        if stopped:
+            assert r.metrics[f"steady20_min_film_mil_{tag}"] < 0.05
