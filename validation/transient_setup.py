@@ -258,7 +258,7 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
     First Newton on the transient's own statics (`tpjb.linear.machine_statics`) from the linear
     statics (`machine_linear_start`; the centred rotor if that fails): it absorbs the pad weight,
     the casing statics through the films and the modal truncation of the static shape, and it
-    finds the equilibrium also where that is unstable (the original compressor above ~4150 rpm),
+    finds the equilibrium also where that is unstable (the original compressor above ~4130 rpm),
     so a run there starts settled and shows the whirl growing from it. Only if Newton fails, a
     damped settle of the transient in windows of 0.05 s: converged when every journal and every
     pad (xi, and the tilt times the pivot arm) moves less than `settle_tol` C_b over a window
