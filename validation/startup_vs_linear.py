@@ -28,8 +28,10 @@ the peak do not dominate):
   (<= 1 %, machine_system DEFAULT_CUTOFF_FACTOR), the amplitude nonlinearity at 1 % C_b (~0.2 %,
   linear-vs-nonlinear onset study) and the O(alpha^2) remainder;
 * peak speeds of both ramps and of the linear response (reported).
-The first 0.4 s of each ramp are left out: the unbalance is applied as a step at the start speed,
-and its free transient (decay rate ~10 1/s) must die out first (e^-4 = 2 %).
+The first 0.7 s of each ramp are left out: the unbalance is applied as a step at the start speed,
+and its free transient must die out first. The least-damped mode decays at about 6.9 1/s
+(alternate bearings, 4000 rpm, `instability-growth` routine), so e^-4.8 = 0.8 % of the start
+transient is left.
 """
 
 from __future__ import annotations
@@ -48,7 +50,7 @@ RPM = math.pi / 30.0
 OZ_IN = 0.0254 * 0.028349523125
 CASE = "compressor_alternate"
 UNBALANCE = 1.0 * OZ_IN
-SKIP_TIME = 0.4               # s of free transient left out at the start of a ramp
+SKIP_TIME = 0.7               # s of free transient left out at the start of a ramp
 CUTOFF_FACTOR = 80.0
 
 
@@ -77,7 +79,7 @@ def linear_response(speeds: np.ndarray) -> np.ndarray:
 def run(quick: bool = False) -> StudyResult:
     t0 = time.perf_counter()
     rate = 300.0                                  # rpm/s, the README's startup rate
-    lo, hi = (2900.0, 3700.0) if quick else (2500.0, 4500.0)
+    lo, hi = (2800.0, 3700.0) if quick else (2500.0, 4500.0)
     cells = None                                  # the case's cells: the linear model uses them too
     sp1, a1, names = ramp_response(lo, hi, rate, cells)
     sp2, a2, _ = ramp_response(lo, hi, rate / 2, cells)
