@@ -94,6 +94,7 @@ def machine_orbit_figure(result, machine, revolutions: int = 3, path: str | None
     nb = len(machine.bearings)
     fig, axes = plt.subplots(2, nb, figsize=(6.0 * nb, 10.0), squeeze=False,
                              gridspec_kw={"height_ratios": [1.4, 1.0]})
+    fig.suptitle(run_title(result), fontsize=10)
     w = float(result.speed[-1])
     T = 2 * math.pi / w
     mask = result.t >= result.t[-1] - revolutions * T * (1 + 1e-9)
@@ -120,6 +121,19 @@ def machine_orbit_figure(result, machine, revolutions: int = 3, path: str | None
     return fig
 
 
+def run_title(result) -> str:
+    """Case name and film cavitation pressure(s) of a machine run, for figure titles (a what-if
+    override of p_cav must be visible on the plot it produced)."""
+    meta = result.metadata
+    inp = meta.get("input", {})
+    if isinstance(inp, str):
+        return str(meta.get("case", ""))
+    pc = sorted({b.get("lubricant", {}).get("cavitation_pressure", 0.0)
+                 for b in inp.get("bearings", {}).values()})
+    pcs = ", ".join(f"{p / 6894.757293168:g} psi" for p in pc)
+    return f"{meta.get('case', inp.get('machine', ''))}: film cavitation pressure {pcs}"
+
+
 def startup_figure(results: dict, path: str | None = None):
     """Response (half peak-to-peak / C_b) and dynamic bearing load [lbf] against speed [rpm] at
     every bearing, one curve per unbalance level; results: {label: MachineResult}."""
@@ -133,6 +147,7 @@ def startup_figure(results: dict, path: str | None = None):
     first = next(iter(results.values()))
     names = first.bearings
     fig, axes = plt.subplots(2, len(names), figsize=(6.0 * len(names), 8.0), squeeze=False)
+    fig.suptitle(run_title(first), fontsize=10)
     for label, r in results.items():
         for b, name in enumerate(names):
             s = speed_response(r, b)
@@ -167,6 +182,7 @@ def startup_summary_figure(results: dict, amounts: dict, path: str | None = None
     ozin = 0.0254 * 0.028349523125
     first = next(iter(results.values()))
     fig, axes = plt.subplots(1, 3, figsize=(15.0, 4.5))
+    fig.suptitle(run_title(first), fontsize=10)
     for b, name in enumerate(first.bearings):
         u, sp, pk, dl = [], [], [], []
         for label, r in results.items():

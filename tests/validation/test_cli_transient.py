@@ -85,3 +85,15 @@ def test_cavitation_what_if_rejects_a_positive_pressure(capsys):
     assert code == 2
     err = capsys.readouterr().err
     assert "--cavitation-pressure" in err and "<= 0" in err
+
+
+def test_run_title_names_the_cavitation_pressure():
+    """A what-if p_cav must be visible on the figures it produced: the title reads it back from
+    the run's own input metadata (psi, as the case files state it)."""
+    from tpjb.validation.plots_transient import run_title
+
+    r = MachineResult.__new__(MachineResult)
+    object.__setattr__(r, "metadata", {"case": "c", "input": {"bearings": {
+        "a": {"lubricant": {"cavitation_pressure": -101352.93}},
+        "b": {"lubricant": {"cavitation_pressure": -101352.93}}}}})
+    assert run_title(r) == "c: film cavitation pressure -14.7 psi"
