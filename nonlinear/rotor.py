@@ -567,13 +567,22 @@ def _rigid_basis(Mp: np.ndarray, z: np.ndarray) -> np.ndarray:
 
 def planar_modes(Mp: np.ndarray, Kp: np.ndarray, z: np.ndarray):
     """Free-free modes of one bending plane: (omega (2ns,), Phi (2ns, 2ns)) mass-normalised.
-    The two zero eigenvalues are replaced by the exact rigid-body pair of `_rigid_basis`."""
+
+    The two zero eigenvalues are replaced by the exact rigid-body pair of `_rigid_basis`, and the
+    flexible modes are made exactly M-orthogonal to it: phi <- phi - R (R^T M phi), then
+    renormalised. eigh's flexible vectors are orthogonal to ITS numerical null space, which on a
+    badly conditioned shaft (thin and stubby elements together) differs from the exact rigid
+    pair by ~eps cond(K) (1e-8 measured); K R = 0, so the projection leaves phi^T K phi as it is.
+    """
     from scipy.linalg import eigh
 
     lam, vec = eigh(Kp, Mp)
     rb = _rigid_basis(Mp, z)
     vec[:, :2] = rb
     lam[:2] = 0.0
+    flex = vec[:, 2:]
+    flex -= rb @ (rb.T @ Mp @ flex)
+    flex /= np.sqrt(np.einsum("ij,ij->j", flex, Mp @ flex))
     return np.sqrt(np.maximum(lam, 0.0)), vec
 
 

@@ -8,15 +8,21 @@ and the exact similarity law of a Timoshenko beam.
 Tolerances: matrix identities are sums of O(n) rounded products of entries up to max|K| or max|M|,
 so they hold to ~n eps of that scale; 1e-10 relative leaves a wide margin for n <= 60 DOF. The
 mass-property integrals are exact for the cubic shape functions (4-point Gauss is exact to degree
-7), so they match the closed forms to rounding: 1e-11 relative. Eigen-solutions (scipy eigh) are
-accurate to ~1e-12 of the largest eigenvalue; 1e-8 relative on frequencies and mass-normalisation
-covers the conditioning of the stiff high modes.
+7), so they match the closed forms to rounding: 1e-11 relative. Modes: eigh returns vectors
+M-orthonormal to round-off among themselves, and `rotor.planar_modes` projects them M-orthogonal
+to the exact rigid pair it substitutes (without that projection a shaft with thin and stubby
+elements together showed 1e-8, pinned below as an example), so Phi^T M Phi = I and Phi^T K Phi =
+diag(omega^2) hold to 1e-12 (of 1 and of the largest omega^2). The similarity law compares two
+eigen-solutions: a symmetric-definite eigen-solver's eigenvalue error is absolute, about
+eps ||K|| in the M-norm, i.e. a few eps omega_max^2 for every mode (relative error eps
+(omega_max / omega_i)^2, up to 5e-8 for the lowest mode of the worst shafts drawn). The bound
+used, |(s omega_1)^2 - omega_0^2| <= 100 eps omega_max^2, allows 50 eps for each solution.
 """
 
 import math
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from tpjb.nonlinear.rotor import Disk, Material, Rotor, ShaftElement, assemble, modes, rotor_mass
@@ -116,16 +122,25 @@ def test_rigid_body_mass_properties_match_the_closed_form(rotor):
     assert abs(mats.gravity[0::4].sum()) <= 1e-12 * rotor.gravity * m
 
 
+_ILL_CONDITIONED = Rotor(
+    name="found by hypothesis in CI",
+    elements=tuple(ShaftElement(le, d, 0.0, STEEL) for le, d in (
+        (0.25, 0.25), (0.0625, 0.25), (0.125, 0.25), (0.25, 0.125), (0.25, 0.25), (0.25, 0.021484375),
+        (0.01171875, 0.25))),
+    disks=(Disk(0, 0.0, 1.0, 0.0), Disk(6, 65.0, 4.5, 0.0)))
+
+
 @SETTINGS
 @given(rotors())
+@example(_ILL_CONDITIONED)
 def test_modes_are_mass_normalised_with_four_rigid_modes(rotor):
     mats = assemble(rotor)
     mr = modes(rotor, matrices=mats)
     Phi, w = mr.shapes, mr.frequencies
     assert mr.n_rigid == 4 and np.all(w[:4] == 0.0) and np.all(w[4:] > 0)
-    assert np.allclose(Phi.T @ mats.M @ Phi, np.eye(w.size), rtol=0, atol=1e-8)
+    assert np.allclose(Phi.T @ mats.M @ Phi, np.eye(w.size), rtol=0, atol=1e-12)
     Kq = Phi.T @ mats.K @ Phi
-    assert np.allclose(Kq, np.diag(w**2), rtol=0, atol=1e-8 * max(w.max()**2, 1.0))
+    assert np.allclose(Kq, np.diag(w**2), rtol=0, atol=1e-12 * max(w.max()**2, 1.0))
 
 
 @SETTINGS
@@ -142,4 +157,5 @@ def test_geometric_similarity_scales_frequencies_inversely(rotor, s):
                          d.polar_inertia * s**5) for d in rotor.disks))
     w0 = modes(rotor).frequencies[4:]
     w1 = modes(scaled).frequencies[4:]
-    assert np.allclose(w1 * s, w0, rtol=1e-8, atol=0)
+    err = np.abs((w1 * s) ** 2 - w0**2)
+    assert np.all(err <= 100 * np.finfo(float).eps * w0.max() ** 2), err.max() / w0.max() ** 2
