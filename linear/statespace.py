@@ -238,7 +238,6 @@ def unbalance_response(machine: Machine, unbalances, speeds, coefficients=None, 
     u0 = _input_phasor(ub, stations)
     Cy = output_matrix(sysm)
     S = force_input(sysm, stations)
-    n = sysm.layout.n_dof
     Y = np.zeros((sp.size, Cy.shape[0]), dtype=complex)
     loads_pairs = []
     nb = len(sysm.layout.relative)

@@ -106,7 +106,7 @@ class ImpellerShape:
         rho = STEEL_DENSITY_LB_IN3
         rt, re, rh, rb = (0.5 * self.tip_diameter, 0.5 * self.eye_diameter, 0.5 * self.hub_od,
                           0.5 * self.bore)
-        m, r2, z, z2, t2 = [], [], [], [], []
+        m, r2, z, t2 = [], [], [], []
 
         def ring(mass, rad2, zc, thick):
             m.append(mass); r2.append(rad2); z.append(zc); t2.append(thick**2 / 12.0)  # noqa: E702
@@ -243,7 +243,7 @@ def raw_case(layout: Layout, variant: str) -> dict:
     z = np.cumsum([0.0] + [s[0] for s in layout.sections(reduced)])
     names = {s[2]: z[i + 1] for i, s in enumerate(layout.sections(reduced)) if s[2]}
     names["coupling"] = z[1]
-    z_c, z_i, z_imp = names["coupling_end"], names["impeller_end"], names["impeller"]
+    z_c, z_imp = names["coupling_end"], names["impeller"]
     cas_a, cas_b = z_c - 6.0, z_imp + 10.0
     cas_len = cas_b - cas_a
     cas_cg = cas_a + 0.6 * cas_len
