@@ -18,10 +18,14 @@ positive). Locked DOFs are dropped from q: xi_k on a rigid pivot, both pad DOFs 
 Generalised forces (virtual work, bearing.py), with the pivot law f(a) of `tpjb.nonlinear.pivot`:
 
     Q_x = sum_k F_x,k,   Q_y = sum_k F_y,k              film forces on the journal [N]
-    Q_xi_k    = F_r,k - f(xi_k)                          film radial force minus pivot load [N]
+    Q_xi_k    = F_r,k - f(xi_k) + W_r,k                  film radial force minus pivot load [N]
     Q_delta_k = M_k                                      film moment about the pivot [N m]
 
-Static equilibrium under a load W applied to the journal is Q(q, 0) + (W, 0, ...) = 0. The bearing
+W_r,k = -M_pad g_p sin(phi_k) is the radial (outward) component of pad k's own weight, the term the
+transient carries (`tpjb.nonlinear.system`); it is off (g_p = 0) unless `pad_gravity` is given,
+because with it no symmetric zero-load state exists and an unloaded upper pad has no
+equilibrium. It is a constant: it shifts the equilibrium, not the derivatives. Static
+equilibrium under a load W applied to the journal is Q(q, 0) + (W, 0, ...) = 0. The bearing
 reaction linearised about it is dQ = -K dq - C dqdot with
 
     K = -dQ/dq,   C = -dQ/dqdot      (n_dof, n_dof)
@@ -59,7 +63,7 @@ import numpy as np
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.nonlinear.errors import InputError, SimulationError
-from tpjb.nonlinear.pad import dof_locks
+from tpjb.nonlinear.pad import dof_locks, pad_inertia
 from tpjb.nonlinear.pivot import LAW_RIGID, pivot_force_and_stiffness, pivot_law
 
 
@@ -109,10 +113,11 @@ class BearingSystem:
     ...]); n_dof; xi_index / delta_index: int arrays (n_pads,) of each pad's DOF position in q, -1
     when locked; law_code, law_coeff: pivot law (`tpjb.nonlinear.pivot.pivot_law`); clearance C_b
     [m]; arm R + t [m]; scale: float64[n_dof] natural DOF scales (C_b for lengths, C_b / (R + t)
-    for tilts) used for steps and convergence norms; film_calls: bearing-film evaluations so far.
+    for tilts) used for steps and convergence norms; film_calls: bearing-film evaluations so far;
+    pad_weight: float64[n_pads] W_r,k [N] (zeros unless pad_gravity [m/s^2] > 0 is given).
     """
 
-    def __init__(self, bearing: Bearing, film_backend=None):
+    def __init__(self, bearing: Bearing, film_backend=None, pad_gravity: float = 0.0):
         if not isinstance(bearing, Bearing):
             raise InputError("bearing", bearing, "a tpjb.nonlinear.bearing.Bearing")
         self.bearing = bearing
@@ -142,6 +147,13 @@ class BearingSystem:
         self._pads = np.zeros((n, 4))
         self._faces = None                       # face station tables for dry_tilt (lazy)
         self.film_calls = 0                      # evaluations of the bearing film (all pads)
+        if not (np.isfinite(pad_gravity) and pad_gravity >= 0.0):
+            raise InputError("pad_gravity", pad_gravity, "a gravity >= 0 m/s^2 (0: pad weight off)")
+        self.pad_gravity = float(pad_gravity)
+        self.pad_weight = np.zeros(n)
+        if pad_gravity > 0.0 and bearing.kind == "tilting":
+            mass = pad_inertia(bearing, 0).mass
+            self.pad_weight = -mass * pad_gravity * np.sin(np.asarray(bearing.pivot_angles_rad))
 
     # ---- pressureless pads -------------------------------------------------------------------
     def dry_tilt(self, q: np.ndarray, k: int) -> float:
@@ -220,7 +232,7 @@ class BearingSystem:
         Q[1] = out[:, film.OUT_FY].sum()
         has_xi = self.xi_index >= 0
         if np.any(has_xi):
-            Q[self.xi_index[has_xi]] = out[has_xi, film.OUT_FR]
+            Q[self.xi_index[has_xi]] = out[has_xi, film.OUT_FR] + self.pad_weight[has_xi]
             if xi is not None:
                 Q[self.xi_index[has_xi]] -= self.pivot(xi)[0][has_xi]
         has_de = self.delta_index >= 0

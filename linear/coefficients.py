@@ -188,13 +188,15 @@ class BearingPoint:
 
 def bearing_coefficients(bearing: Bearing, speed: float, load, *, whirl_ratio: float = 1.0,
                          film_backend=None, system: BearingSystem | None = None,
-                         rel_step: float = 1e-4, start=None, **equilibrium_options) -> BearingPoint:
+                         rel_step: float = 1e-4, start=None, pad_gravity: float = 0.0,
+                         **equilibrium_options) -> BearingPoint:
     """Equilibrium + full + reduced coefficients of `bearing` at `speed` [rad/s] under `load` [N].
 
     load: (W_x, W_y) applied to the journal; whirl_ratio: omega / Omega of the reduction;
-    film_backend / system: as `solve_equilibrium`; start: a DOF vector (e.g. the previous speed's).
+    film_backend / system / pad_gravity: as `solve_equilibrium`; start: a DOF vector (e.g. the
+    previous speed's).
     """
-    sysm = system if system is not None else BearingSystem(bearing, film_backend)
+    sysm = system if system is not None else BearingSystem(bearing, film_backend, pad_gravity)
     eq = solve_equilibrium(bearing, speed, load, system=sysm, start=start, **equilibrium_options)
     full = full_coefficients(eq, sysm, rel_step=rel_step)
     return BearingPoint(eq, full, full.reduce(whirl_ratio))

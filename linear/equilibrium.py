@@ -563,15 +563,17 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
                       system: BearingSystem | None = None, tol: float = 1e-9,
                       min_film_floor: float | None = None, max_iter: int = 40,
                       max_step: float = 0.3, jac_step: float = 1e-5,
-                      start: np.ndarray | None = None) -> EquilibriumResult:
+                      start: np.ndarray | None = None,
+                      pad_gravity: float = 0.0) -> EquilibriumResult:
     """Static equilibrium of `bearing` at `speed` [rad/s, > 0] under `load` (W_x, W_y) [N] on the journal.
 
     film_backend: a backend of `tpjb.linear.bearing_model` (default: the compiled 1-D film), or
     system: a prepared BearingSystem (reused between calls, e.g. in speed sweeps). tol: scaled
     residual bound (module docstring). min_film_floor [m]: default 0.01 C_b. max_step: Newton step
     cap in natural scales; jac_step: relative central-difference step of the Jacobian. start: a DOF
-    vector to start from (e.g. the previous speed's q). Raises InputError for bad input and
-    EquilibriumError when no equilibrium is found.
+    vector to start from (e.g. the previous speed's q). pad_gravity [m/s^2]: include each pad's
+    own weight (`tpjb.linear.bearing_model`, W_r,k; default 0 = off; a given `system` carries its
+    own). Raises InputError for bad input and EquilibriumError when no equilibrium is found.
 
     Film suction (finite p_cav < 0) without a start: if the direct solve fails, continuation in
     the cavitation pressure, p_cav x (0, 0.25, 0.5, 0.75, 1), each step warm-started from the one
@@ -581,7 +583,7 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
     `system` only for the last one: they only provide its start).
     """
     kwargs = dict(film_backend=film_backend, tol=tol, min_film_floor=min_film_floor,
-                  max_iter=max_iter, max_step=max_step, jac_step=jac_step)
+                  max_iter=max_iter, max_step=max_step, jac_step=jac_step, pad_gravity=pad_gravity)
     try:
         return _solve_equilibrium(bearing, speed, load, system=system, start=start, **kwargs)
     except EquilibriumError:
@@ -601,7 +603,8 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
                        system: BearingSystem | None = None, tol: float = 1e-9,
                        min_film_floor: float | None = None, max_iter: int = 40,
                        max_step: float = 0.3, jac_step: float = 1e-5,
-                       start: np.ndarray | None = None) -> EquilibriumResult:
+                       start: np.ndarray | None = None,
+                       pad_gravity: float = 0.0) -> EquilibriumResult:
     """One solve of `solve_equilibrium` (same arguments), without the suction continuation."""
     if not isinstance(bearing, Bearing):
         raise InputError("bearing", bearing, "a tpjb.nonlinear.bearing.Bearing")
@@ -611,7 +614,7 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
     w = _as_load(load)
     if not (0 < tol < 1e-3):
         raise InputError("tol", tol, "0 < tol < 1e-3")
-    sysm = system if system is not None else BearingSystem(bearing, film_backend)
+    sysm = system if system is not None else BearingSystem(bearing, film_backend, pad_gravity)
     if sysm.bearing is not bearing:
         raise InputError("system", system, "a BearingSystem of the same bearing")
     floor = 0.01 * bearing.set_clearance if min_film_floor is None else float(min_film_floor)

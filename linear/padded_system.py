@@ -163,11 +163,13 @@ class BearingModels:
     machine: with a `bearing` model on every support (supports with only constant coefficients keep
     them, without pad DOFs); loads: (n_b, 2) static loads on the journals [N] (default: the model's
     own gravity statics, `static_loads`, with rigid bearing supports; with two bearings they do not
-    depend on the stiffness used); rel_step, film_backend: as `bearing_coefficients`.
+    depend on the stiffness used); rel_step, film_backend, pad_gravity (pads' own weight in the
+    statics, default off): as `bearing_coefficients`.
     Attributes after use: seconds (time spent in equilibrium + coefficients), solves (count).
     """
 
-    def __init__(self, machine: Machine, loads=None, rel_step: float = 1e-4, film_backend=None):
+    def __init__(self, machine: Machine, loads=None, rel_step: float = 1e-4, film_backend=None,
+                 pad_gravity: float = 0.0):
         self.machine = machine
         if loads is None:
             stiff = None if all(b.stiffness is not None for b in machine.bearings) else 1e8
@@ -175,6 +177,7 @@ class BearingModels:
         self.loads = np.asarray(loads, dtype=float).reshape(len(machine.bearings), 2)
         self.rel_step = rel_step
         self.film_backend = film_backend
+        self.pad_gravity = float(pad_gravity)
         self._points: dict[float, tuple] = {}
         self._dofs: dict[float, tuple] = {}
         self.seconds = 0.0
@@ -198,7 +201,8 @@ class BearingModels:
                 continue
             start = None if near is None else self._points[near][b].equilibrium.q
             out.append(bearing_coefficients(sup.bearing, key, self.loads[b], start=start,
-                                            rel_step=self.rel_step, film_backend=self.film_backend))
+                                            rel_step=self.rel_step, film_backend=self.film_backend,
+                                            pad_gravity=self.pad_gravity))
         self.seconds += time.perf_counter() - t0
         self.solves += 1
         self._points[key] = tuple(out)

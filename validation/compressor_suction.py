@@ -11,14 +11,14 @@ every bearing (`transient_setup.machine_case(..., cavitation_pressure)`).
 
 Judged (independent routes, the tolerances of `instability-growth` and `linear-vs-nonlinear`):
 * at 6300 rpm, the least-stable eigenvalue of the linear pad-DOF model against the transient's
-  own Jacobian at its Newton equilibrium, both without the pads' own weight (the linear model's
-  statics leave it out, the transient carries it by default): |d sigma| / |sigma| <= 1 %,
-  |d omega| / omega <= 0.5 % (modal truncation at 80 x speed, finite differences;
-  `instability-growth` docstring). With suction the linear equilibrium needs the continuation in
-  p_cav of `tpjb.linear.equilibrium`. Reported next to it: the same Jacobian WITH pad weight.
-  At p_cav = 0 the weight moves sigma by under 0.1 %; with suction by about 1.2 %, because a pad
-  that suction holds off its pivot then floats where its film balances its weight instead of
-  where the film force vanishes. This is a limit of the linear model with suction;
+  own Jacobian at its Newton equilibrium: |d sigma| / |sigma| <= 1 %, |d omega| / omega <= 0.5 %
+  (modal truncation at 80 x speed, finite differences; `instability-growth` docstring), twice:
+  with the pads' own weight in both (the transient's default; the linear statics take it with
+  `pad_gravity`) and without it in both. With suction the linear equilibrium needs the
+  continuation in p_cav of `tpjb.linear.equilibrium`. Reported: how much the weight moves sigma
+  (transient route). At p_cav = 0 it is under 0.1 %. With suction it is about 1.2 %, because a
+  pad that suction holds off its pivot floats where its film balances its weight. So a linear
+  model without the pad weight misses it;
 * with p_cav = -1 atm, 1 oz in at 3000 rpm (full: 2000, 3000, 4000 rpm, all below the onset), the
   transient's synchronous orbit against the linear response: amplitude 2 %, phase 2 deg, mean
   position 1 % of C_b (`linear-vs-nonlinear`, compressor part: same routine).
@@ -48,6 +48,7 @@ RPM = math.pi / 30.0
 ATM = 101325.0
 OZ_IN = 0.0254 * 0.028349523125
 CASE = "compressor_original"
+PAD_GRAVITY = 9.80665         # the transient's default pad gravity (MachineSystem)
 
 
 def _tag(p_cav: float) -> str:
@@ -93,21 +94,26 @@ def run(quick: bool = False) -> StudyResult:
     w = 6300 * RPM
     for p in pcavs:
         tag = _tag(p)
-        lam1 = linear_mode(machine_case(CASE, p).machine, w)
+        mach = machine_case(CASE, p).machine
+        lin0 = linear_mode(mach, w)                                   # without pad weight
+        lin_g = linear_mode(mach, w, pad_gravity=PAD_GRAVITY)         # with it
         lam0 = mode_without_pad_weight(p, w)
-        _, _, lam2, _ = transient_mode(CASE, w, p)
-        metrics[f"logdec_6300_{tag}"] = -2 * math.pi * lam1.real / lam1.imag
-        metrics[f"freq_cpm_6300_{tag}"] = lam1.imag * 60 / (2 * math.pi)
-        metrics[f"jacobian_vs_linear_sigma_rel_{tag}"] = abs(lam0.real - lam1.real) / abs(lam1.real)
-        metrics[f"jacobian_vs_linear_omega_rel_{tag}"] = abs(lam0.imag - lam1.imag) / lam1.imag
-        metrics[f"pad_weight_sigma_effect_{tag}"] = (lam2.real - lam0.real) / abs(lam0.real)
-        tolerances[f"jacobian_vs_linear_sigma_rel_{tag}"] = 0.01
-        tolerances[f"jacobian_vs_linear_omega_rel_{tag}"] = 0.005
+        _, _, lam_g, _ = transient_mode(CASE, w, p)
+        metrics[f"logdec_6300_{tag}"] = -2 * math.pi * lam_g.real / lam_g.imag
+        metrics[f"freq_cpm_6300_{tag}"] = lam_g.imag * 60 / (2 * math.pi)
+        for kind, lin, tr in (("", lin_g, lam_g), ("no_pad_weight_", lin0, lam0)):
+            ks, ko = (f"jacobian_vs_linear_{kind}sigma_rel_{tag}",
+                      f"jacobian_vs_linear_{kind}omega_rel_{tag}")
+            metrics[ks] = abs(tr.real - lin.real) / abs(lin.real)
+            metrics[ko] = abs(tr.imag - lin.imag) / lin.imag
+            tolerances[ks], tolerances[ko] = 0.01, 0.005
+        metrics[f"pad_weight_sigma_effect_{tag}"] = (lam_g.real - lam0.real) / abs(lam0.real)
         table.append({"part": "stability 6300 rpm", "p_cav_atm": p / ATM,
-                      "sigma_linear_1_s": lam1.real, "sigma_jacobian_no_pad_weight_1_s": lam0.real,
-                      "sigma_jacobian_1_s": lam2.real, "freq_cpm": lam1.imag * 60 / (2 * math.pi),
-                      "logdec_linear": metrics[f"logdec_6300_{tag}"],
-                      "logdec_transient": -2 * math.pi * lam2.real / lam2.imag})
+                      "sigma_linear_1_s": lin_g.real, "sigma_transient_1_s": lam_g.real,
+                      "sigma_linear_no_pad_weight_1_s": lin0.real,
+                      "sigma_transient_no_pad_weight_1_s": lam0.real,
+                      "freq_cpm": lam_g.imag * 60 / (2 * math.pi),
+                      "logdec": metrics[f"logdec_6300_{tag}"]})
     speeds = (3000,) if quick else (2000, 3000, 4000)
     rows = [row for sp in speeds
             for row in compressor_compare(sp * RPM, 1 * OZ_IN, CASE, 0.5 if quick else 1.0,

@@ -72,9 +72,12 @@ GROWTH_TOLERANCE = Tolerance(rtol=1e-6, h_max_fraction=1.0 / 100.0)
 LBF = 4.4482216152605
 
 
-def linear_mode(machine, speed: float) -> complex:
-    """Route 1: least-stable rotor eigenvalue of the linear pad-DOF model [1/s]."""
-    md = modes_at(machine, speed)
+def linear_mode(machine, speed: float, pad_gravity: float = 0.0) -> complex:
+    """Route 1: least-stable rotor eigenvalue of the linear pad-DOF model [1/s]; pad_gravity: the
+    pads' own weight in the linear statics (`tpjb.linear.bearing_model`; default off)."""
+    from tpjb.linear.padded_system import BearingModels
+
+    md = modes_at(machine, speed, models=BearingModels(machine, pad_gravity=pad_gravity))
     return complex(md.lam[md.order()[0]])
 
 

@@ -162,6 +162,7 @@ def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125
     `transient_setup.machine_case` what-if, applied to both routes."""
     from tpjb.linear.coefficients import bearing_coefficients
     from tpjb.linear.statespace import unbalance_response
+    from tpjb.nonlinear.machine_system import MP_PAD_G
     from tpjb.validation.transient_setup import (machine_case, machine_equilibrium,
                                                  machine_system, steady_run, unbalance_at)
 
@@ -173,7 +174,9 @@ def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125
     journals = quiet.journal_positions(y0)
     mc = machine_case(case, p_cav)
     mach = mc.machine
-    points = [bearing_coefficients(sup.bearing, speed, w) for sup, w in zip(mach.bearings, loads)]
+    g_pad = float(quiet.mp[MP_PAD_G])             # the pads' own weight, as in the transient
+    points = [bearing_coefficients(sup.bearing, speed, w, pad_gravity=g_pad)
+              for sup, w in zip(mach.bearings, loads)]
     unb = unbalance_at(mc, amount)
     lin = unbalance_response(mach, [unb], [speed],
                              impedance=lambda w: [p.full.reduced_impedance(w) for p in points])

@@ -203,17 +203,21 @@ def machine_linear_start(ms, speed: float) -> np.ndarray | None:
     """Machine state at the linear statics, or None if a step fails: bearing loads of the rotor
     weight (`tpjb.linear.rotordynamics.static_loads`, statically determinate for two bearings),
     each bearing's static equilibrium under its load (`tpjb.linear.equilibrium`: journal position
-    and pad xi, delta), the casing's static deflection under those loads (K_s q_s = sum H_b^T W_b),
+    and pad xi, delta, with the pads' own weight at the system's pad gravity), the casing's static deflection under those loads (K_s q_s = sum H_b^T W_b),
     and the modal rotor's static shape with its journals held there: the stationary point of
     eta^T diag(omega^2) eta / 2 - eta^T Phi^T f_g under Phi_b eta = r_b + H_b q_s (KKT system;
     the constraints fix the rigid-body modes)."""
+    from tpjb.nonlinear.machine_system import MP_PAD_G
+
     try:
         from tpjb.linear.equilibrium import solve_equilibrium
         from tpjb.linear.rotordynamics import static_loads
 
         mach = ms.machine
         loads = static_loads(mach).bearing_loads
-        eqs = [solve_equilibrium(sup.bearing, speed, w) for sup, w in zip(mach.bearings, loads)]
+        g_pad = float(ms.mp[MP_PAD_G])            # the pads' own weight, as the transient has it
+        eqs = [solve_equilibrium(sup.bearing, speed, w, pad_gravity=g_pad)
+               for sup, w in zip(mach.bearings, loads)]
     except Exception:  # no linear statics for this machine: the caller settles from the centre
         return None
     lay = ms.layout

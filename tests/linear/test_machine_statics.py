@@ -7,6 +7,7 @@ import pytest
 
 from tpjb.linear.machine_statics import jacobian_eigenvalues, position_rows, solve_machine_statics
 from tpjb.nonlinear.errors import InputError
+from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
 from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_linear_start,
                                              machine_system, unbalance_at, machine_case)
@@ -46,15 +47,16 @@ def test_the_transient_stays_at_the_newton_equilibrium(alternate_6300):
     bearings) from the Newton point for 0.02 s must not move it. Bound 1e-6 C_b: the error-
     controlled step (rtol 1e-4) on a state at rest with residual accelerations ~1e-7 of the
     start's moves it by (1e-7 x 9.8 m/s^2) t^2 / 2 ~ 2e-13 m, far below; a wrong equilibrium
-    (e.g. the bearing-by-bearing linear statics, which leave the pad weight out) moves by
-    1e-3..1e-2 C_b in that time."""
+    (here the bearing-by-bearing linear statics with the pad weight left out) moves by
+    1e-4..1e-2 C_b in that time."""
     ms, res = alternate_6300
     r = run_machine(ms, res.y, 0.02, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
                     dt_out=0.001)
     C = min(b.clearance for b in ms.blocks)
     jp = np.array([ms.journal_positions(s) for s in r.state])
     assert np.max(np.abs(jp - jp[0])) <= 1e-6 * C
-    lin = machine_linear_start(ms, 6300 * RPM)
+    weightless = MachineSystem(ms.machine, 6300 * RPM, cutoff=ms.cutoff, pad_gravity=0.0)
+    lin = machine_linear_start(weightless, 6300 * RPM)
     r_lin = run_machine(ms, lin, 0.02, chunks=1, progress=False, tolerance=MACHINE_TOLERANCE,
                         dt_out=0.001)
     jl = np.array([ms.journal_positions(s) for s in r_lin.state])
@@ -109,3 +111,29 @@ def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic()
                         dt_out=T / 8)
         d = np.max(np.abs(ms.journal_positions(r.state[-1]) - ms.journal_positions(start)))
         assert bound(d), (d, size)
+
+
+def test_linear_statics_with_pad_weight_match_the_machine_newton_statics(alternate_6300):
+    """Two routes to the same statics: each bearing solved alone by `solve_equilibrium` with the
+    pads' weight (pad_gravity, W_r,k = -M g sin phi_k on the pad's radial row) under the rotor's
+    gravity loads, and Newton on the whole machine transient (modal rotor, casing, pad gravity
+    built into its pad equations). The journals must agree to 1e-5 C_b: the casing and the modal
+    truncation of the static shape are what separate them (measured < 5e-7 C_b), while leaving
+    the pad weight out moves them by ~2e-4 C_b, which the bound must and does tell apart."""
+    from tpjb.linear.equilibrium import solve_equilibrium
+    from tpjb.linear.rotordynamics import static_loads
+
+    ms, _ = alternate_6300
+    # Newton started from the statics WITHOUT pad weight, so that it has to find the weight's
+    # share itself (started from the linear statics with it, agreement would be circular)
+    weightless = MachineSystem(ms.machine, 6300 * RPM, cutoff=ms.cutoff, pad_gravity=0.0)
+    res = solve_machine_statics(ms, machine_linear_start(weightless, 6300 * RPM))
+    assert res.converged
+    loads = static_loads(ms.machine).bearing_loads
+    jt = ms.journal_positions(res.y)
+    for b, (sup, load) in enumerate(zip(ms.machine.bearings, loads)):
+        C = sup.bearing.set_clearance
+        with_w = solve_equilibrium(sup.bearing, 6300 * RPM, load, pad_gravity=9.80665)
+        without = solve_equilibrium(sup.bearing, 6300 * RPM, load)
+        assert np.max(np.abs(with_w.journal - jt[b])) <= 1e-5 * C
+        assert np.max(np.abs(without.journal - jt[b])) > 1e-5 * C

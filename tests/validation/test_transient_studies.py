@@ -51,7 +51,8 @@ def test_linear_vs_nonlinear_quick_reports_onsets():
 
 def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
     """The machine start state puts every journal (relative to its housing) where that bearing's
-    linear static equilibrium under the rotor-weight load puts it, pads included."""
+    linear static equilibrium under the rotor-weight load puts it, pads (and their own weight, at
+    the system's pad gravity) included."""
     import numpy as np
 
     from tpjb.linear.equilibrium import solve_equilibrium
@@ -65,7 +66,7 @@ def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
     loads = static_loads(ms.machine).bearing_loads
     jp = ms.journal_positions(y)
     for b, (sup, load) in enumerate(zip(ms.machine.bearings, loads)):
-        eq = solve_equilibrium(sup.bearing, w, load)
+        eq = solve_equilibrium(sup.bearing, w, load, pad_gravity=9.80665)
         # constraint solved by least squares in the null-space method: roundoff of O(1) rows
         assert np.allclose(jp[b], eq.journal, atol=1e-6 * sup.bearing.set_clearance)
         off, n = ms.layout.pad_offsets[b], ms.layout.pad_counts[b]
