@@ -43,7 +43,8 @@ synchronous component of each journal's motion over the last revolution (64 phas
 is compared with `tpjb.linear.statespace.unbalance_response` of the full FE rotor + casing with
 each bearing as the Schur-reduced pad-DOF impedance Z_r(Omega) of `tpjb.linear.coefficients`
 (exact for synchronous harmonic motion), about each bearing's static equilibrium under the static
-load the transient's films carry. Modal cut-off of the transient: 80 x top speed (28 modes; with
+load the transient's films carry, with the pads' own weight (`pad_gravity`, as in the transient:
+the two statics then coincide, ``mean_err`` ~1e-10 C_b). Modal cut-off of the transient: 80 x top speed (28 modes; with
 3 x, the coupling-end response is off by ~90 %, see ``transient_setup.MACHINE_CUTOFF_FACTOR``).
 Judged with the same tolerances: ``compressor_amp_err_max`` (0.02), ``compressor_phase_err_max_deg``
 (2 deg), ``compressor_mean_err_max`` (0.01: transient journal position vs the linear bearing
