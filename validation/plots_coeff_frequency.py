@@ -4,24 +4,17 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from tpjb.validation.plots import pyplot, save
+
 COLORS = {"default": "tab:blue", "rigid": "tab:orange", "sphere1in": "tab:green"}
 LABELS = {"default": "default (ball in socket)", "rigid": "rigid pivots",
           "sphere1in": "1-in sphere on flat"}
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def coeff_frequency_figures(result, directory) -> list[str]:
     """(1) Kxx, Kxy, Cxx, Cxy [lbf/in, lbf s/in] against whirl ratio per pivot (the dense "curve"
     rows, else the "reduced" rows), with the time-domain identifications as markers; (2) identification error against whirl ratio, with the tolerance."""
-    plt = _pyplot()
+    plt = pyplot()
     red = [r for r in result.table if r["part"] == "curve"] or \
         [r for r in result.table if r["part"] == "reduced"]
     td = [r for r in result.table if r["part"] == "time-domain"]
@@ -47,11 +40,8 @@ def coeff_frequency_figures(result, directory) -> list[str]:
         ax.set_xlabel("whirl ratio omega / Omega")
     axes[0, 0].legend(fontsize=8, title="lines: reduced linear; o: time domain", title_fontsize=8)
     fig.suptitle("Table-1 bearing, 3600 rpm, 1000 lbf: reduced coefficients vs whirl frequency")
-    fig.tight_layout()
     d = Path(directory)
-    p1 = d / "coeff-frequency.png"
-    fig.savefig(p1, dpi=110)
-    plt.close(fig)
+    p1 = save(fig, d / "coeff-frequency.png", dpi=110)
 
     fig, ax = plt.subplots(figsize=(6.0, 4.2))
     for tag in COLORS:
@@ -70,8 +60,5 @@ def coeff_frequency_figures(result, directory) -> list[str]:
     ax.set_title("time-domain identification vs reduced impedance (dotted: tolerance)")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    p2 = d / "coeff-frequency-error.png"
-    fig.savefig(p2, dpi=110)
-    plt.close(fig)
-    return [str(p1), str(p2)]
+    p2 = save(fig, d / "coeff-frequency-error.png", dpi=110)
+    return [p1, p2]

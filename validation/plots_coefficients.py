@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tpjb.reference.units import from_si
+from tpjb.validation.plots import pyplot
 
 UNIT_LABELS = {"us": {"k": "lbf/in", "c": "lbf*s/in", "h": "mil"},
                "si": {"k": "N/m", "c": "N*s/m", "h": "micrometer"}}
@@ -26,10 +27,7 @@ def convert(values, kind: str, units: str) -> np.ndarray:
 
 def coefficient_figure(series, units: str = "us", path: str | None = None):
     """Stiffness, damping and minimum film against speed for every (label, sweep); saved to `path`."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     lab = UNIT_LABELS[units]
     fig, axes = plt.subplots(3, 1, figsize=(7.5, 9.5), sharex=True)

@@ -8,22 +8,15 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from tpjb.validation.plots import pyplot, save
+
 COLORS = {"compressor_original": "tab:red", "compressor_reduced": "tab:blue",
           "compressor_alternate": "tab:green"}
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def compressor_stability_figures(result, directory) -> list[str]:
     """Write the three figures into `directory`; returns their paths."""
-    plt = _pyplot()
+    plt = pyplot()
     d = Path(directory)
     paths = []
 
@@ -49,11 +42,7 @@ def compressor_stability_figures(result, directory) -> list[str]:
     a2.set_xlabel("speed [rpm]")
     a2.grid(alpha=0.3)
     fig.suptitle("Compressor, pad DOFs in the state: least-stable modes vs speed")
-    fig.tight_layout()
-    p = d / "compressor-stability-campbell.png"
-    fig.savefig(p, dpi=110)
-    plt.close(fig)
-    paths.append(str(p))
+    paths.append(save(fig, d / "compressor-stability-campbell.png", dpi=110))
 
     sens = [r for r in result.table if r["part"] == "sensitivity"]
     if sens:
@@ -73,11 +62,7 @@ def compressor_stability_figures(result, directory) -> list[str]:
             ax.axvline(base, color="k", ls="--", lw=0.8)
         ax.set_xlabel("least-stable log decrement at 6300 rpm (original)")
         ax.grid(alpha=0.3, axis="x")
-        fig.tight_layout()
-        p = d / "compressor-stability-sensitivity.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(str(p))
+        paths.append(save(fig, d / "compressor-stability-sensitivity.png", dpi=110))
 
     en = [r for r in result.table if r["part"] == "energy"]
     if en:
@@ -90,9 +75,5 @@ def compressor_stability_figures(result, directory) -> list[str]:
         ax.axvline(0.0, color="k", lw=0.8)
         ax.set_xlabel("contribution to the log decrement (exact energy split)")
         ax.grid(alpha=0.3, axis="x")
-        fig.tight_layout()
-        p = d / "compressor-stability-energy.png"
-        fig.savefig(p, dpi=110)
-        plt.close(fig)
-        paths.append(str(p))
+        paths.append(save(fig, d / "compressor-stability-energy.png", dpi=110))
     return paths

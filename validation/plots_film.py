@@ -4,19 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from tpjb.validation.plots import pyplot, save
 
 
 def film_2d_figure(result, directory) -> list[str]:
     """Load ratio (1-D / 2-D) against L/D, one curve per eccentricity, plain journal and pad."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.0), sharey=True)
     for ax, config, title in zip(axes, ("plain", "pad"),
                                  ("plain 360 deg journal", "centrally pivoted tilting pad")):
@@ -32,16 +25,12 @@ def film_2d_figure(result, directory) -> list[str]:
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("load, 1-D parabolic / 2-D Reynolds")
     axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    path = Path(directory) / "film-2d.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [str(path)]
+    return [save(fig, Path(directory) / "film-2d.png", dpi=110)]
 
 
 def film_convergence_figure(result, directory) -> list[str]:
     """Relative force error against cell count on log-log axes, with an N^-2 guide."""
-    plt = _pyplot()
+    plt = pyplot()
     n = [r["cells"] for r in result.table]
     fig, ax = plt.subplots(figsize=(5.5, 4.0))
     ax.loglog(n, [r["rel_error"] for r in result.table], "o-", label="cavitation off")
@@ -53,8 +42,4 @@ def film_convergence_figure(result, directory) -> list[str]:
     ax.set_title(f"observed order {result.metrics['observed_order']:.3f}")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = Path(directory) / "film-convergence.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [str(path)]
+    return [save(fig, Path(directory) / "film-convergence.png", dpi=110)]

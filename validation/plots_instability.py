@@ -9,13 +9,12 @@ import math
 import textwrap
 from pathlib import Path
 
+from tpjb.validation.plots import pyplot, save
+
 
 def instability_growth_figures(result, directory) -> list[str]:
     """Write the figure into `directory`; returns its path in a list."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     rows = result.table
     speed = 6300.0
@@ -47,8 +46,4 @@ def instability_growth_figures(result, directory) -> list[str]:
         a2.set_title(textwrap.fill(result.message.split("; ", 1)[-1], 110), fontsize=7)
         a2.legend(fontsize=8)
         a2.grid(True, alpha=0.3)
-    fig.tight_layout()
-    path = Path(directory) / "instability_growth.png"
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return [str(path)]
+    return [save(fig, Path(directory) / "instability_growth.png", dpi=120)]

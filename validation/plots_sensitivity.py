@@ -20,15 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from tpjb.reference.units import from_si
-
-
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+from tpjb.validation.plots import pyplot, save
 
 
 def _k(v):
@@ -43,7 +35,7 @@ def _c(v):
 def plot_pivot_sensitivity(result, path) -> str:
     """Synchronous Kyy, Cyy and static Kyy(0) against the most loaded pad's pivot stiffness, one
     curve per bearing (flexures as lines, Hertz pivots as markers, rigid as a dashed level)."""
-    plt = _pyplot()
+    plt = pyplot()
     rows = result.table
     tags = list(dict.fromkeys(r["bearing"] for r in rows))
     fig, axes = plt.subplots(1, 3, figsize=(14.0, 4.2))
@@ -69,15 +61,12 @@ def plot_pivot_sensitivity(result, path) -> str:
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7, ncol=2)
     fig.suptitle("Pivot sensitivity (dashed: rigid pivot)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return str(path)
+    return save(fig, path, dpi=110)
 
 
 def plot_pivot_bars(result, path) -> str:
     """Bar chart: % change of synchronous Kyy and Cyy of every pivot variant from the case default."""
-    plt = _pyplot()
+    plt = pyplot()
     rows = result.table
     tags = list(dict.fromkeys(r["bearing"] for r in rows))
     fig, axes = plt.subplots(len(tags), 1, figsize=(10.0, 2.8 * len(tags)), squeeze=False)
@@ -93,10 +82,7 @@ def plot_pivot_bars(result, path) -> str:
         ax.set_title(tag, fontsize=9)
         ax.grid(alpha=0.3, axis="y")
     axes[0, 0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return str(path)
+    return save(fig, path, dpi=110)
 
 
 def pivot_sensitivity_figures(result, directory) -> list[str]:
@@ -117,7 +103,7 @@ def plot_cavitation(result, path) -> str:
     (1) change of the synchronous Kyy, Cyy at each static load; (2) the unloaded pads' film load at
     the frozen states (the whirl instants show the suction pulling the pads off their pivots) and
     their static pivot load; (3) cavitated fraction of the film area at the frozen states."""
-    plt = _pyplot()
+    plt = pyplot()
     eq = [r for r in result.table if r.get("kind") == "equilibrium"]
     fixed = [r for r in result.table if str(r.get("kind", "")).startswith("fixed geometry")]
     fig, axes = plt.subplots(1, 3, figsize=(14.0, 4.2))
@@ -145,10 +131,7 @@ def plot_cavitation(result, path) -> str:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     axes[1].axhline(0.0, color="k", lw=0.8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return str(path)
+    return save(fig, path, dpi=110)
 
 
 def cavitation_sensitivity_figures(result, directory) -> list[str]:
@@ -159,7 +142,7 @@ def cavitation_sensitivity_figures(result, directory) -> list[str]:
 def plot_tornado(result, path, coefficient: str = "kyy") -> str:
     """Tornado chart: for each input of `input-sensitivity`, the % change of `coefficient` at its
     low and high value from the baseline, sorted by the larger swing."""
-    plt = _pyplot()
+    plt = pyplot()
     rows = [r for r in result.table if r.get("input") not in (None, "baseline")]
     inputs = list(dict.fromkeys(r["input"] for r in rows))
     swings = []
@@ -182,10 +165,7 @@ def plot_tornado(result, path, coefficient: str = "kyy") -> str:
     ax.axvline(0, color="k", lw=0.8)
     ax.set_xlabel(f"change of synchronous {coefficient.upper()} from the baseline [%]")
     ax.grid(alpha=0.3, axis="x")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return str(path)
+    return save(fig, path, dpi=110)
 
 
 def input_sensitivity_figures(result, directory) -> list[str]:

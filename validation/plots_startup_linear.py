@@ -6,13 +6,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from tpjb.validation.plots import pyplot, save
+
 
 def startup_linear_figures(result, directory) -> list[str]:
     """Write the figure into `directory`; returns its path in a list."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     rows = result.table
     names = sorted({r["bearing"] for r in rows})
@@ -29,8 +28,4 @@ def startup_linear_figures(result, directory) -> list[str]:
         ax.set_ylabel("half pk-pk [mil]")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = Path(directory) / "startup_vs_linear.png"
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return [str(path)]
+    return [save(fig, Path(directory) / "startup_vs_linear.png", dpi=120)]

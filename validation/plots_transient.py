@@ -14,15 +14,14 @@ import math
 
 import numpy as np
 
+from tpjb.validation.plots import pyplot
+
 LBF = 4.4482216152605
 
 
 def orbit_figure(result, bearing, revolutions: int = 3, path: str | None = None):
     """Orbit (normalised by C_b) and pivot-load histories; saved to `path` when given."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from tpjb.nonlinear.results import last_revolutions
 
@@ -86,10 +85,7 @@ def _draw_bearing(ax, bearing):
 def machine_orbit_figure(result, machine, revolutions: int = 3, path: str | None = None):
     """Orbit of every journal (normalised by its C_b, pads and pivots drawn) over the last
     `revolutions` of a constant-speed machine run, with each bearing's pivot loads beneath."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     nb = len(machine.bearings)
     fig, axes = plt.subplots(2, nb, figsize=(6.0 * nb, 10.0), squeeze=False,
@@ -137,10 +133,7 @@ def run_title(result) -> str:
 def startup_figure(results: dict, path: str | None = None):
     """Response (half peak-to-peak / C_b) and dynamic bearing load [lbf] against speed [rpm] at
     every bearing, one curve per unbalance level; results: {label: MachineResult}."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from tpjb.nonlinear.results import speed_response
 
@@ -172,10 +165,7 @@ def startup_figure(results: dict, path: str | None = None):
 def startup_summary_figure(results: dict, amounts: dict, path: str | None = None):
     """Speed of peak response, peak response (/C_b) and peak dynamic load against unbalance
     [oz in], per bearing; amounts: {label: unbalance [kg m]}."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
 
     from tpjb.nonlinear.results import speed_response
 
