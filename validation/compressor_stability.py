@@ -115,6 +115,7 @@ import numpy as np
 
 from tpjb.validation import plots_compressor_stability
 from tpjb.validation.study import StudyResult, check, study
+from tpjb.validation.transient_setup import cavitation_change, with_bearings
 
 RPM = math.pi / 30.0
 INCH = 0.0254
@@ -131,16 +132,6 @@ STIFF_ROTOR = 1e4
 
 
 # ---- input variants -----------------------------------------------------------------------------
-def with_bearings(machine, change, names=None):
-    """Machine whose bearing models (support names in `names`, default all) are `change(bearing)`."""
-    sups = []
-    for s in machine.bearings:
-        if s.bearing is not None and (names is None or s.name in names):
-            s = dataclasses.replace(s, bearing=change(s.bearing))
-        sups.append(s)
-    return dataclasses.replace(machine, bearings=tuple(sups))
-
-
 def _pivot(kind: str, conformity: float | None = None):
     from tpjb.nonlinear.bearing import Pivot
 
@@ -165,13 +156,6 @@ def _pad_inertia_scaled(f: float):
     def change(b):
         pi = pad_inertia(b, 0)
         return dataclasses.replace(b, pad_mass=f * pi.mass, pad_inertia=f * pi.inertia_cm)
-
-    return change
-
-
-def _cavitation(p_cav: float):
-    def change(b):
-        return dataclasses.replace(b, lubricant=dataclasses.replace(b.lubricant, cavitation_pressure=p_cav))
 
     return change
 
@@ -210,7 +194,7 @@ def sensitivity_variants():
         ("rotor modal damping 0", "rotor damping", None, {"rotor_damping": 0.0}),
         ("rotor modal damping 0.5 % (case)", "rotor damping", None, {"rotor_damping": 0.005}),
         ("rotor modal damping 2 %", "rotor damping", None, {"rotor_damping": 0.02}),
-        ("cavitation pressure -0.3 bar", "cavitation", _cavitation(-0.3e5), {"seeded": True}),
+        ("cavitation pressure -0.3 bar", "cavitation", cavitation_change(-0.3e5), {"seeded": True}),
         ("rigid supports (no casing)", "supports", None, {"supports": False}),
         ("viscosity / 2.3 (150 SSU read as the 100 F grade)", "oil", _viscosity(1 / 2.3), {}),
         ("pad thickness 0.25 D (case 0.15 D)", "pad geometry", _thickness(0.25), {}),

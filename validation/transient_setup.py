@@ -18,6 +18,7 @@ the journal 0.2 C_b along the load.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -152,12 +153,29 @@ MACHINE_CUTOFF_FACTOR = 40.0
 _MEQ_CACHE: dict = {}
 
 
+def with_bearings(machine, change, names=None):
+    """Machine whose bearing models (support names in `names`, default all) are `change(bearing)`."""
+    sups = []
+    for s in machine.bearings:
+        if s.bearing is not None and (names is None or s.name in names):
+            s = dataclasses.replace(s, bearing=change(s.bearing))
+        sups.append(s)
+    return dataclasses.replace(machine, bearings=tuple(sups))
+
+
+def cavitation_change(p_cav: float):
+    """A `with_bearings` change: the bearing with film cavitation pressure p_cav [Pa, gauge]."""
+    def change(b):
+        return dataclasses.replace(b, lubricant=dataclasses.replace(b.lubricant,
+                                                                    cavitation_pressure=p_cav))
+
+    return change
+
+
 def machine_case(case: str, cavitation_pressure: float | None = None):
     """The MachineCase of a machine case file (kind = 'machine'); `cavitation_pressure` [Pa, gauge,
     <= 0], if given, replaces every bearing's p_cav (a what-if on the case's oil film: e.g. pad
     edges at ambient pressure and cavitation at absolute zero, -101325 Pa)."""
-    import dataclasses
-
     from tpjb.reference import cases
 
     c = cases.load(case)
@@ -165,14 +183,8 @@ def machine_case(case: str, cavitation_pressure: float | None = None):
         raise InputError("case", case, "a machine case (kind = 'machine'), e.g. compressor_original")
     if cavitation_pressure is None:
         return c
-    sups = []
-    for sup in c.machine.bearings:
-        if sup.bearing is not None:
-            lub = dataclasses.replace(sup.bearing.lubricant,
-                                      cavitation_pressure=float(cavitation_pressure))
-            sup = dataclasses.replace(sup, bearing=dataclasses.replace(sup.bearing, lubricant=lub))
-        sups.append(sup)
-    return dataclasses.replace(c, machine=dataclasses.replace(c.machine, bearings=tuple(sups)))
+    change = cavitation_change(float(cavitation_pressure))
+    return dataclasses.replace(c, machine=with_bearings(c.machine, change))
 
 
 def unbalance_at(case_obj, amount: float, station: str | int = "impeller", phase: float = 0.0):
