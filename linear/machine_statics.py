@@ -28,7 +28,7 @@ below `step_tol` C_b (lengths) and C_b / (R + t) (tilts), and the residual eithe
 `accel_tol` g (a force imbalance of that fraction of each part's own weight; the start can be so
 close already, e.g. the bearing-by-bearing linear statics, that a relative drop means nothing).
 
-Linearisation. `jacobian_eigenvalues` returns the eigenvalues of the full first-order Jacobian
+Linearisation. `jacobian_modes` returns the eigenvalues of the full first-order Jacobian
 dy'/dy at the equilibrium: the transient's own small-motion dynamics. Its rightmost pair is the
 growth rate and frequency of the least stable mode, to be compared with the linear pad-DOF model
 (`tpjb.linear.padded_system`), which is assembled by a separate route (bearing-by-bearing
@@ -151,12 +151,14 @@ def solve_machine_statics(ms, y0, t: float = 0.0, max_iter: int = 40, step_tol: 
     return MachineStatics(y, False, max_iter, float(np.linalg.norm(r) / r0), step)
 
 
-def jacobian_eigenvalues(ms, y, t: float = 0.0) -> np.ndarray:
-    """Eigenvalues [1/s] of the transient's first-order Jacobian dy'/dy at y, rightmost first."""
+def jacobian_modes(ms, y, t: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """(eigenvalues [1/s] (n_y,), eigenvectors (n_y, n_y) as columns) of the transient's
+    first-order Jacobian dy'/dy at y, rightmost first."""
     jac = np.zeros((ms.layout.size, ms.layout.size))
     ms.jacobian_into(t, np.asarray(y, dtype=float), jac)
-    lam = np.linalg.eigvals(jac)
-    return lam[np.argsort(-lam.real, kind="stable")]
+    lam, vec = np.linalg.eig(jac)
+    order = np.argsort(-lam.real, kind="stable")
+    return lam[order], vec[:, order]
 
 
 def synchronous_state(ms, ms_balanced, y_eq, t: float = 0.0) -> np.ndarray:

@@ -631,8 +631,17 @@ class MachineSystem:
                 "modal_damping": self.modal.damping.tolist(), "pad_gravity_m_s2": float(self.mp[MP_PAD_G]),
                 "cells": [b.cells for b in self.blocks], "casing": m.casing is not None}
 
+    def journal_matrix(self) -> np.ndarray:
+        """(n_b, 2, n_y) map J of the state to the journal centres relative to their housings:
+        r_b = Phi_b eta - H_b q_s (modal and casing rows; zero elsewhere), r = J y [m]."""
+        if not hasattr(self, "_jmat"):
+            m, ns = self.layout.n_modes, self.layout.n_support
+            jmat = np.zeros((len(self.blocks), 2, self.layout.size))
+            jmat[:, :, :m] = self.phij
+            jmat[:, :, 2 * m:2 * m + ns] = -self.hmat
+            self._jmat = jmat
+        return self._jmat
+
     def journal_positions(self, y) -> np.ndarray:
-        """(n_b, 2) journal centre relative to its housing [m]."""
-        m, ns = self.layout.n_modes, self.layout.n_support
-        eta, q = y[:m], y[2 * m:2 * m + ns]
-        return np.einsum("brm,m->br", self.phij, eta) - np.einsum("brs,s->br", self.hmat, q)
+        """(n_b, 2) journal centre relative to its housing [m] (`journal_matrix` applied to y)."""
+        return self.journal_matrix() @ np.asarray(y, dtype=float)

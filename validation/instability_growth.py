@@ -54,6 +54,7 @@ import time
 
 import numpy as np
 
+from tpjb.linear.machine_statics import jacobian_modes
 from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_machine
@@ -98,25 +99,16 @@ def transient_mode(case: str, speed: float, cavitation_pressure: float | None = 
 def rightmost_mode(ms, y) -> tuple[complex, np.ndarray]:
     """(eigenvalue, eigenvector) of the transient's Jacobian at y with the largest real part among
     the oscillatory ones (Im > 1e-6 of the largest |lambda|: leaves out the exact zeros of dry pads)."""
-    jac = np.zeros((ms.layout.size, ms.layout.size))
-    ms.jacobian_into(0.0, y, jac)
-    lam, vec = np.linalg.eig(jac)
-    osc = lam.imag > 1e-6 * np.abs(lam).max()
-    k = int(np.argmax(np.where(osc, lam.real, -np.inf)))
+    lam, vec = jacobian_modes(ms, y)
+    k = int(np.flatnonzero(lam.imag > 1e-6 * np.abs(lam).max())[0])   # rightmost first
     return complex(lam[k]), vec[:, k]
-
-
-def _journal_map(ms) -> np.ndarray:
-    """(n_b, 2, n_y): journal positions are linear in the state (modal and casing rows)."""
-    eye = np.eye(ms.layout.size)
-    return np.stack([ms.journal_positions(e) for e in eye], axis=-1)
 
 
 def free_growth(ms, y_eq, lam: complex, vec: np.ndarray, periods: float) -> dict:
     """Route 3: integrate from y_eq + a Re(vec) (journal amplitude START_AMPLITUDE C_b) for
     `periods` mode periods; sigma, omega from the coupling-end journal's maxima (module doc)."""
     C = ms.blocks[0].clearance
-    jmap = _journal_map(ms)
+    jmap = ms.journal_matrix()
     jv = jmap @ vec
     a = START_AMPLITUDE * C / float(np.max(np.abs(jv)))
     T = 2 * math.pi / lam.imag

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from tpjb.linear.machine_statics import jacobian_eigenvalues, position_rows, solve_machine_statics
+from tpjb.linear.machine_statics import jacobian_modes, position_rows, solve_machine_statics
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
@@ -69,8 +69,12 @@ def test_unstable_equilibrium_is_found_and_unstable():
     ms = machine_system("compressor_original", 6300 * RPM)
     res = solve_machine_statics(ms, machine_linear_start(ms, 6300 * RPM))
     assert res.converged
-    lam = jacobian_eigenvalues(ms, res.y)
+    lam, vec = jacobian_modes(ms, res.y)
     assert lam[0].real > 0 and abs(lam[0].imag) > 0
+    jac = np.zeros((ms.layout.size, ms.layout.size))
+    ms.jacobian_into(0.0, res.y, jac)
+    # the pair returned is an eigenpair of the transient's Jacobian (relative residual ~1e-12)
+    assert np.linalg.norm(jac @ vec[:, 0] - lam[0] * vec[:, 0]) <= 1e-9 * abs(lam).max()
 
 
 def test_statics_refuse_a_system_with_unbalance():
@@ -98,7 +102,7 @@ def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic()
     eq = solve_machine_statics(bal, machine_linear_start(bal, w))
     ys = synchronous_state(ms, bal, eq.y)
     ys_quarter = synchronous_state(ms, bal, eq.y, t=0.5 * math.pi / w)
-    jmap = np.stack([ms.journal_positions(e) for e in np.eye(ms.layout.size)], axis=-1)
+    jmap = ms.journal_matrix()
     z = jmap @ (ys - eq.y) - 1j * (jmap @ (ys_quarter - eq.y))   # complex journal amplitudes
     lin = unbalance_response_pad_dofs(c.machine, [u], [w]).relative[0]
     assert np.allclose(np.abs(z), np.abs(lin), rtol=0.02, atol=0.0), (np.abs(z), np.abs(lin))
