@@ -27,9 +27,12 @@ class InputError(ValueError):
 class SimulationError(RuntimeError):
     """A computation went unphysical (film thickness <= 0, NaN) or failed to converge.
 
-    `partial` carries whatever was computed before the failure (a result object), or None.
+    `partial` carries whatever was computed before the failure (a result object), or None;
+    `reason` is what went wrong, where and when, without the note about the partial result (the
+    whole message when not given), for callers that report the stop in their own words.
     """
 
-    def __init__(self, message: str, partial=None):
+    def __init__(self, message: str, partial=None, reason: str | None = None):
         super().__init__(message)
         self.partial = partial
+        self.reason = message if reason is None else reason

@@ -164,10 +164,10 @@ class BearingIntegrator:
                 where = f"pad {pad}: film contact (h <= 0), non-finite film thickness"
         else:
             where = RUN_MESSAGES.get(code, f"code {code}")
-        msg = (f"bearing {name!r} {where} at t = {c[C_T]:.6g} s "
-               f"(revolution {self.revolutions_done + 1}); results up to that time are kept "
-               f"in .partial")
-        return SimulationError(msg, partial=self.result("failed", msg))
+        reason = (f"bearing {name!r} {where} at t = {c[C_T]:.6g} s "
+                  f"(revolution {self.revolutions_done + 1})")
+        msg = f"{reason}; results up to that time are kept in .partial"
+        return SimulationError(msg, partial=self.result("failed", msg), reason=reason)
 
 
 def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
@@ -414,8 +414,9 @@ class MachineIntegrator:
             where = "non-finite (NaN) state in a stage (no film contact located)"
         else:
             where = RUN_MESSAGES.get(code, f"code {code}")
-        msg = f"{where} at t = {c[C_T]:.6g} s; results up to that time are kept in .partial"
-        return SimulationError(msg, partial=self.result("failed", msg))
+        reason = f"{where} at t = {c[C_T]:.6g} s"
+        msg = f"{reason}; results up to that time are kept in .partial"
+        return SimulationError(msg, partial=self.result("failed", msg), reason=reason)
 
 
 def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),

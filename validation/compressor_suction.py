@@ -72,7 +72,7 @@ def steady_outcome(p_cav: float, revolutions: int) -> dict:
         r = steady_run(CASE, 20 * OZ_IN, 6300 * RPM, revolutions, cavitation_pressure=p_cav)
         status, message = "ran", ""
     except SimulationError as exc:
-        r, status, message = exc.partial, "stopped", str(exc).split("; results")[0]
+        r, status, message = exc.partial, "stopped", exc.reason
     names = r.bearings
     b = names.index("coupling_end")
     C = r.metadata["clearances_m"][b]

@@ -137,7 +137,7 @@ def whirl_outcome(ms, y, speed: float, t_max: float) -> dict:
         status, message = "ran to the end", ""
     except SimulationError as e:
         r = e.partial
-        status, message = "stopped", str(e).split("; results")[0]
+        status, message = "stopped", e.reason
     Cs = np.array([b.clearance for b in ms.blocks])
     jp = np.array([ms.journal_positions(s) for s in r.state])
     rad = np.hypot(jp[..., 0], jp[..., 1]) / Cs

@@ -51,6 +51,9 @@ def test_unphysical_run_stops_with_partial_results(small_system, start_state):
     part = e.value.partial
     assert part is not None and part.status == "failed" and part.t.shape[0] >= 1
     assert np.all(np.isfinite(part.state))
+    # the reason is the message without the note about the partial result
+    assert msg.startswith(e.value.reason) and "partial" not in e.value.reason
+    assert "t = " in e.value.reason
 
 
 def test_bad_arguments(small_system, start_state):
