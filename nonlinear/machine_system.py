@@ -134,6 +134,23 @@ def _add_unbalance_modal(unb, w, wdot, angle, sense, m, out, offset, sign, divis
 
 
 @njit(cache=True)
+def _journal_state(y, phij, hmat, b, m, ns, journal):
+    """journal (4,) = (x, y, vx, vy) of bearing b's journal relative to its housing [m, m/s]:
+    r = Phi_b eta - H_b q_s, v = Phi_b eta' - H_b q_s' (state layout of `MachineLayout`)."""
+    for r in range(2):
+        pos = 0.0
+        vel = 0.0
+        for i in range(m):
+            pos += phij[b, r, i] * y[i]
+            vel += phij[b, r, i] * y[m + i]
+        for j in range(ns):
+            pos -= hmat[b, r, j] * y[2 * m + j]
+            vel -= hmat[b, r, j] * y[2 * m + ns + j]
+        journal[r] = pos
+        journal[2 + r] = vel
+
+
+@njit(cache=True)
 def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat, minv_s, c_s,
                 k_s, pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives, works, out2s,
                 pivot_fs, forces, fm, fs, journal):
@@ -169,17 +186,7 @@ def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat
         fs[i] = f
     worst = 0
     for b in range(nb):
-        for r in range(2):
-            pos = 0.0
-            vel = 0.0
-            for i in range(m):
-                pos += phij[b, r, i] * y[o_eta + i]
-                vel += phij[b, r, i] * y[o_etad + i]
-            for j in range(ns):
-                pos -= hmat[b, r, j] * y[o_q + j]
-                vel -= hmat[b, r, j] * y[o_qd + j]
-            journal[r] = pos
-            journal[2 + r] = vel
+        _journal_state(y, phij, hmat, b, m, ns, journal)
         n = pivot_fs[b].shape[0]
         pads = y[pad_off[b]:pad_off[b] + 4 * n].reshape((n, 4))
         st = bearing_forces(bps[b], bis[b], stations[b], cosphis[b], sinphis[b], w, journal, pads,
@@ -367,17 +374,7 @@ def machine_jacobian(t, y, jac, mp, omega, two_zeta_omega, gyro, phij, hmat, min
     for b in range(nb):
         n = pivot_fs[b].shape[0]
         ng = 4 + 4 * n
-        for r in range(2):
-            pos = 0.0
-            vel = 0.0
-            for i in range(m):
-                pos += phij[b, r, i] * y[i]
-                vel += phij[b, r, i] * y[o_etad + i]
-            for j in range(ns):
-                pos -= hmat[b, r, j] * y[o_q + j]
-                vel -= hmat[b, r, j] * y[o_qd + j]
-            journal[r] = pos
-            journal[2 + r] = vel
+        _journal_state(y, phij, hmat, b, m, ns, journal)
         off = pad_off[b]
         pads = y[off:off + 4 * n].reshape((n, 4))
         dj = jscr[b]
