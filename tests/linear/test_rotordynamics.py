@@ -33,16 +33,44 @@ def rigid_pitch_inertia(m: Machine) -> float:
 
 
 def test_rigid_rotor_bounce_and_pitch():
-    """Rigid rotor on end springs: bounce sqrt(2k/m), pitch sqrt(2 k (L/2)^2 / I_t) (tolerance: see RIGID)."""
+    """Rigid rotor on end springs: bounce sqrt(2k/m), pitch sqrt(2 k (L/2)^2 / I_t) (tolerance: see RIGID).
+
+    The x- and y-bounce modes are an exactly degenerate pair (isotropic springs): only the plane
+    they span is determined, not one eigenvector's components. So the shape check is on the pair's
+    M-orthogonal projector P = V V^T M (independent of the basis the eigen-solver returns): each
+    rigid translation T must lie in it, |(I - P) T|_M / |T|_M <= bound. The bound has two parts:
+    the shaft's own bending in the bounce mode, at most the compliance ratio k / (48 E I / L^3) =
+    2e-6; and the eigenvector round-off, by Davis-Kahan at most p(n) eps lambda_max / gap with the
+    gap to the pitch pair and p(n) = n for LAPACK's backward error. The same bound holds for the
+    other plane's translation left in each mode of the planar split (a rotation within the pair).
+    """
     m = rigid_rotor_machine()
     res = undamped_modes(m, n_modes=4)
     mass = rotor_mass(m.rotor)
     np.testing.assert_allclose(res.criticals(0), [math.sqrt(2e7 / mass), math.sqrt(2e7 * 0.25 / rigid_pitch_inertia(m))],
                                rtol=1e-5)
     assert list(res.plane) == [0, 1, 0, 1]
+
+    full = undamped_modes(m)
+    lam = full.frequencies**2
+    n = lam.size
+    section = section_properties(m.rotor.elements[0])
+    compliance = 1e7 / (48 * RIGID.youngs_modulus * section["inertia"] / 1.0**3)
+    bound = compliance + n * np.finfo(float).eps * lam.max() / (lam[2] - lam[1])
+    assert bound < 1e-4          # the check below still tells a rigid translation from a bent shape
+
+    M = build_system(m, rotor_damping=0.0).M
+    V = res.shapes[:, :2]
+    T = np.zeros((M.shape[0], 2))
+    T[0:res.layout.n_rotor:4, 0] = 1.0          # uniform x translation, no rotation
+    T[1:res.layout.n_rotor:4, 1] = 1.0          # uniform y translation
+    R = T - V @ np.linalg.solve(V.T @ M @ V, V.T @ M @ T)
+    off_subspace = np.sqrt(np.diag(R.T @ M @ R) / np.diag(T.T @ M @ T))
+    assert np.all(off_subspace <= bound), (off_subspace, bound)
+
     shape = res.station_shape(0)
-    np.testing.assert_allclose(shape[:, 0], 1.0, rtol=1e-5)     # bounce: uniform x
-    np.testing.assert_allclose(shape[:, 1], 0.0, atol=1e-9)
+    np.testing.assert_allclose(shape[:, 0], 1.0, atol=bound)     # bounce: uniform x
+    np.testing.assert_allclose(shape[:, 1], 0.0, atol=bound)     # ... and no y
     json.dumps(res.to_dict())
 
 
