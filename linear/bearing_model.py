@@ -4,7 +4,7 @@ One idea: map a vector of the bearing's free degrees of freedom to the forces ac
 a *film backend*, so that the same equilibrium and coefficient code runs on the compiled 1-D film
 (`tpjb.nonlinear.film`, the film of the transient) and on any other film obeying the backend
 contract below -- e.g. the independent 2-D reference, whose backend lives in
-`tpjb.validation.film_backends` (linear/ depends on nonlinear/ only).
+`tpjb.reference.reynolds2d_film` (linear/ depends on nonlinear/ only).
 
 DOF vector (SI; frames and signs of `tpjb.nonlinear.bearing`)
 ------------------------------------------------------------

@@ -1,6 +1,17 @@
-"""tpjb.validation -- studies that check the models against the references, and the `tpjb` command.
+"""tpjb.validation -- studies that check the models against the references, the pipeline that
+turns a case into a run, and the `tpjb` command.
 
-Each study module registers one function with `study.study(name, summary)`; `tpjb validate`
-runs them (`study.available()` lists them). Command-line modules are `cli.py` and `cli_*.py`
-(discovered), plotting modules `plots_*.py`; `report.py` writes files atomically.
+| subpackage / module | job |
+|---------------------|-----|
+| `registry`     | the study contract: `StudyResult`, `@study`, discovery of `studies/`, `run_study`, `check` |
+| `report`       | the Markdown report of a set of study results, with their figures |
+| `pipeline/`    | case -> statics -> start state -> run (bearing-only and machine runs), and what-if changes |
+| `calibration/` | tools that choose inputs the sources do not give and write the case files from them |
+| `studies/`     | one module per study, grouped by subject (film, coefficients, rotor, transient, stability, compressor, sensitivity) |
+| `plots/`       | one figure writer and the figures, per subject; figures are drawn from results, never computed |
+| `cli/`         | the `tpjb` command: parse, call pipeline / linear, write, plot; one module per group of subcommands |
+
+Dependencies inside the package point one way (tests/test_layering.py): `pipeline` and `calibration`
+use only the models and references; `studies` use those and `plots`; `cli` uses `registry`,
+`report`, `pipeline`, `plots` and the models, never a study's internals; `registry` imports no study.
 """

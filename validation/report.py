@@ -59,7 +59,7 @@ def _rows_table(rows: list[dict]) -> list[str]:
 
 def write_report(results, directory, *, quick: bool = False) -> Path:
     """Write the Markdown report of `results` (StudyResults) with figures into `directory`."""
-    from tpjb.validation.study import available
+    from tpjb.validation.registry import available
 
     directory = Path(directory)
     fig_dir = directory / "figures"

@@ -13,7 +13,7 @@ import pytest
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.runs import run_orbit
 from tpjb.nonlinear.system import BearingSystem
-from tpjb.validation.transient_setup import static_equilibrium, table1_system
+from tpjb.validation.pipeline.bearing_runs import static_equilibrium, table1_system
 
 LBF = 4.4482216152605
 INCH = 0.0254
@@ -87,7 +87,7 @@ def test_compressor_startup(benchmark):
     """Compressor (reduced rotor, alternate bearings), 20 oz in at the impeller, 500 -> 6930 rpm at
     300 rpm/s (21.4 s simulated; quasi-steady: the sweep rate alpha / omega_n^2 ~ 1e-4 at the
     ~3500 rpm critical), from the static equilibrium at 500 rpm. Issue target: <= 3 min wall."""
-    from tpjb.validation.transient_setup import machine_equilibrium, startup_run
+    from tpjb.validation.pipeline.machine_runs import machine_equilibrium, startup_run
 
     rpm = math.pi / 30
     machine_equilibrium("compressor_alternate", 500 * rpm, top_speed=6930 * rpm)  # not timed

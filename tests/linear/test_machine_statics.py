@@ -9,8 +9,8 @@ from tpjb.linear.machine_statics import jacobian_modes, position_rows, solve_mac
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
-from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_linear_start,
-                                             machine_system, unbalance_at, machine_case)
+from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_linear_start,
+                                                   machine_system, unbalance_at, machine_case)
 
 RPM = math.pi / 30.0
 

@@ -2,7 +2,7 @@
 
 Tolerances: the law invariants compare quantities a few correctly rounded float64 operations apart,
 so they hold to ~10 eps; 1e-12 relative leaves a wide margin (eps = 2.2e-16). The drop test
-integrates with DOP853 at rtol = 1e-12 (tpjb.validation.hertz.simulate_drop); the accumulated error
+integrates with DOP853 at rtol = 1e-12 (tpjb.reference.hertz_impact.simulate_drop); the accumulated error
 over one impact stays below 1e-9 (measured ~1e-11), the tolerance used for restitution and energy.
 """
 
@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 from tpjb.nonlinear.bearing import Pivot
 from tpjb.nonlinear.pivot import (LAW_HERTZ, hertz_coefficient, pivot_force,
                                   pivot_force_and_stiffness, pivot_potential)
-from tpjb.validation.hertz import simulate_drop
+from tpjb.reference.hertz_impact import simulate_drop
 
 ROUND = 1e-12
 approach = st.floats(1e-12, 1e-3)                       # m: pivot approaches of practical interest

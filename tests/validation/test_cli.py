@@ -3,7 +3,7 @@
 import json
 
 from tpjb.validation import cli
-from tpjb.validation.study import StudyResult, _REGISTRY, Study
+from tpjb.validation.registry import StudyResult, _REGISTRY, Study
 
 
 def test_cases_lists_every_built_in_case(capsys):

@@ -10,7 +10,7 @@ from tpjb.linear.coefficients import bearing_coefficients
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import cases
 from tpjb.validation import cli
-from tpjb.validation.cli_coefficients import parse_speeds
+from tpjb.validation.cli.coefficients import parse_speeds
 
 
 def test_parse_speeds_units_and_plain_rpm():

@@ -15,7 +15,7 @@ import pytest
 from tpjb.linear.rotordynamics import critical_speeds
 from tpjb.reference import cases
 from tpjb.validation import cli
-from tpjb.validation.compressor_linear_1987 import response
+from tpjb.validation.studies.compressor.linear_1987 import response
 
 LBF, IN = 4.4482216152605, 0.0254
 STIFF = "impeller_end=450000 lbf/in, coupling_end=350000 lbf/in"
@@ -115,7 +115,7 @@ def test_modes_forward_synchronous_passes_the_option_through(tmp_path):
 
 
 def test_speed_specs():
-    from tpjb.validation.cli_rotor import parse_speeds
+    from tpjb.validation.cli.rotor import parse_speeds
 
     assert parse_speeds("50:100:25 rad/s") == pytest.approx([50.0, 75.0, 100.0], rel=1e-12)
     assert parse_speeds("1000,2000") == pytest.approx([1000 * math.pi / 30, 2000 * math.pi / 30], rel=1e-12)

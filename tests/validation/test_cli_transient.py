@@ -30,7 +30,7 @@ def test_orbit_command_rejects_bad_units(capsys):
 
 
 def test_parse_unbalances():
-    from tpjb.validation.cli_transient import parse_unbalances
+    from tpjb.validation.cli.transient import parse_unbalances
 
     ozin = 0.0254 * 0.028349523125          # 1 oz in in kg m (exact definitions)
     amounts, station = parse_unbalances("5,10,15,20 oz*in @ impeller")
@@ -90,7 +90,7 @@ def test_cavitation_what_if_rejects_a_positive_pressure(capsys):
 def test_run_title_names_the_cavitation_pressure():
     """A what-if p_cav must be visible on the figures it produced: the title reads it back from
     the run's own input metadata (psi, as the case files state it)."""
-    from tpjb.validation.plots_transient import run_title
+    from tpjb.validation.plots.transient import run_title
 
     r = MachineResult.__new__(MachineResult)
     object.__setattr__(r, "metadata", {"case": "c", "input": {"bearings": {

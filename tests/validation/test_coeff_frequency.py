@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from tpjb.validation import study
-from tpjb.validation.plots_coeff_frequency import coeff_frequency_figures
+from tpjb.validation import registry as study
+from tpjb.validation.plots.coefficient_frequency import coeff_frequency_figures
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 
 import pytest
 
-from tpjb.validation import study
+from tpjb.validation import registry as study
 
 
 @pytest.mark.parametrize("name", ["coeff-consistency", "coeff-tilting-pad", "coeff-fixed-geometry",
@@ -19,7 +19,7 @@ def test_quick_study_passes(name):
 def test_fixed_geometry_error_is_the_short_bearing_truncation():
     # The 1-D vs Ocvirk difference must scale like (L/D)^2: doubling L/D multiplies it by ~4
     # (accepted 2.5 ... 6: the eps-dependent factor and the grid error shift it a little).
-    from tpjb.validation import coeff_fixed_geometry as fg
+    from tpjb.validation.studies.coefficients import fixed_geometry as fg
 
     a, b = fg.compare(0.05, 720), fg.compare(0.1, 720)
     assert 2.5 <= b["k_error"] / a["k_error"] <= 6.0

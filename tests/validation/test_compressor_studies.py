@@ -15,8 +15,8 @@ import pytest
 
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
-from tpjb.validation import fit_compressor as fc
-from tpjb.validation.study import run_study
+from tpjb.validation.calibration import compressor_fit as fc
+from tpjb.validation.registry import run_study
 
 LB, LBF, IN = 0.45359237, 4.4482216152605, 0.0254
 G = 9.80665

@@ -1,6 +1,6 @@
 """The quick `hertz` validation study passes, and every judged metric is within its tolerance."""
 
-from tpjb.validation.study import available, run_study
+from tpjb.validation.registry import available, run_study
 
 
 def test_hertz_study_quick_passes():

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from tpjb.validation import instability_growth as ig
+from tpjb.validation.studies.stability import instability_growth as ig
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,7 @@
 
 import pytest
 
-from tpjb.validation.study import available, run_study
+from tpjb.validation.registry import available, run_study
 
 
 @pytest.mark.parametrize("name", ["rotor-beam", "rotor-gyroscopic", "rotor-jeffcott"])

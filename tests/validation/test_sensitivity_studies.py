@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from tpjb.validation import study
+from tpjb.validation import registry as study
 
 
 def _judged(r):
@@ -91,7 +91,7 @@ def test_input_sensitivity_passes_with_its_invariants(inputs):
 
 
 def test_figures_are_drawn(pivot, cavitation, inputs, tmp_path):
-    from tpjb.validation import plots_sensitivity as ps
+    from tpjb.validation.plots import sensitivity as ps
 
     paths = (ps.pivot_sensitivity_figures(pivot, tmp_path)
              + ps.cavitation_sensitivity_figures(cavitation, tmp_path)

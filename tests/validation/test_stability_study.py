@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from tpjb.validation.study import run_study
+from tpjb.validation.registry import run_study
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from tpjb.validation.study import available, run_study
+from tpjb.validation.registry import available, run_study
 
 
 @functools.lru_cache(maxsize=None)
@@ -57,7 +57,7 @@ def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
 
     from tpjb.linear.equilibrium import solve_equilibrium
     from tpjb.linear.rotordynamics import static_loads
-    from tpjb.validation.transient_setup import machine_linear_start, machine_system
+    from tpjb.validation.pipeline.machine_runs import machine_linear_start, machine_system
 
     w = 5000 * math.pi / 30
     ms = machine_system("compressor_alternate", w, (), None, 80.0)   # 28 modes: ill-conditioned

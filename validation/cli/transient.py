@@ -1,0 +1,299 @@
+"""Transient commands (thin: parse, call tpjb.validation.pipeline, print, write files).
+
+    tpjb orbit CASE --speed 3600rpm --rotating-load 2000lbf [--revolutions N] [--plot F.png]
+               [--out F.npz] [--cells N] [--no-progress]
+        bearing-only case: static equilibrium, then until periodic or N revolutions; orbit summary
+        in US units; result file and orbit / pivot-load figure.
+    tpjb simulate CASE --speed 6300rpm --unbalance "20 oz*in @ impeller" [--revolutions N]
+               [--plot F.png] [--out F.npz] [--cells N]
+        machine case at constant speed from its static equilibrium; per-bearing orbit summary and
+        the orbit / pivot-load figure at every bearing.
+    tpjb startup CASE --unbalance "5,10,15,20 oz*in @ impeller" --from 500rpm --to 6930rpm
+               --rate 300rpm/s [--out DIR] [--plot] [--jobs N] [--cells N] [--resume]
+        speed ramp per unbalance level, levels in parallel processes; result files in DIR,
+        response and dynamic load vs speed (one curve per level) and a summary figure. A level
+        whose run stops (film contact, e.g. after a whirl instability) is reported with the speed
+        where it stopped, and its response up to there is plotted (exit code 1).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+LBF = 4.4482216152605
+MIL = 2.54e-5
+
+
+def _cmd_orbit(args) -> int:
+    from tpjb.nonlinear.errors import SimulationError
+    from tpjb.nonlinear.results import orbit_summary
+    from tpjb.reference import units
+    from tpjb.validation.pipeline.bearing_runs import (bearing_case, orbit_from_equilibrium,
+                                                       table1_system)
+
+    speed = units.to_si(args.speed, "speed", "--speed") if args.speed else None
+    load = units.to_si(args.rotating_load, "force", "--rotating-load", default_unit="lbf")
+    system = table1_system(load, speed=speed, cells=args.cells, case=args.case)
+    try:
+        result = orbit_from_equilibrium(system, revolutions=args.revolutions,
+                                        progress=not args.no_progress)
+    except SimulationError as exc:
+        print(f"tpjb orbit: {exc}", file=sys.stderr)
+        if args.out and exc.partial is not None:
+            print(f"partial results written to {exc.partial.save(args.out)}", file=sys.stderr)
+        return 1
+    s = orbit_summary(result, 1)
+    print(result.metadata["message"])
+    print(f"orbit: max radius {100 * s['max_radius']:.1f} % of C_b, half peak-to-peak "
+          f"{100 * s['half_pp']:.1f} % of C_b")
+    print(f"{'pad':>4s} {'unloaded':>9s} {'impacts/rev':>11s} {'peak [lbf]':>11s} "
+          f"{'spike [lbf]':>11s} {'excess [lbf]':>12s} {'min film [mil]':>14s}")
+    for k in range(result.n_pads):
+        print(f"{k:4d} {s['unloaded_fraction'][k]:9.3f} {s['impacts_per_rev'][k]:11.1f} "
+              f"{s['peak_pivot_load'][k] / LBF:11.1f} {s['rattle_spike'][k] / LBF:11.1f} "
+              f"{s['spike_excess'][k] / LBF:12.1f} "
+              f"{s['min_film'][k] / MIL:14.3f}")
+    if args.json:
+        print(json.dumps(s, indent=2))
+    if args.out:
+        print(f"results written to {result.save(args.out)}")
+    if args.plot:
+        from tpjb.validation.plots.transient import orbit_figure
+
+        _, _, bearing = bearing_case(args.case)
+        orbit_figure(result, bearing, revolutions=3, path=args.plot)
+        print(f"figure written to {args.plot}")
+    return 0
+
+
+def parse_unbalances(text: str) -> tuple[list[float], str]:
+    """"5,10,15,20 oz*in @ impeller" -> ([amounts in kg m], "impeller"); the unit follows the last
+    number and applies to all; without "@ station" the station is "impeller"."""
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.reference import units
+
+    left, _, station = text.partition("@")
+    station = station.strip() or "impeller"
+    m = re.match(r"^\s*([-+0-9.eE,\s]+?)\s*([A-Za-z].*)?$", left)
+    if not m:
+        raise InputError("--unbalance", text, "e.g. '20 oz*in @ impeller' or '5,10,15,20 oz*in'")
+    unit = (m.group(2) or "oz*in").strip()
+    try:
+        values = [float(v) for v in m.group(1).split(",") if v.strip()]
+    except ValueError:
+        raise InputError("--unbalance", text, "comma-separated numbers then a unit") from None
+    if not values:
+        raise InputError("--unbalance", text, "at least one amount")
+    return [units.to_si(f"{v} {unit}", "unbalance", "--unbalance") for v in values], station
+
+
+def _machine_summary(result) -> None:
+    from tpjb.nonlinear.results import speed_response
+
+    for b, name in enumerate(result.bearings):
+        C = result.metadata["clearances_m"][b]
+        last = result.t >= result.t[-1] - 2 * math.pi / result.speed[-1] * (1 + 1e-9)
+        x, y = result.journal[last, 2 * b], result.journal[last, 2 * b + 1]
+        sl = result.pad_slice(b)
+        piv = result.pivot_load[last][:, sl]
+        s = speed_response(result, b)
+        print(f"{name}: orbit max radius {100 * np.hypot(x, y).max() / C:.1f} % of C_b, half pk-pk "
+              f"{100 * s['half_pp'][-1] / C:.1f} % of C_b, dynamic load {s['dynamic_load'][-1] / LBF:.0f} lbf, "
+              f"pivot load {piv.min() / LBF:.0f} .. {piv.max() / LBF:.0f} lbf, "
+              f"min film {result.h_min[last][:, sl].min() / MIL:.3f} mil")
+
+
+def _cmd_simulate(args) -> int:
+    from tpjb.nonlinear.errors import SimulationError
+    from tpjb.reference import units
+    from tpjb.validation.pipeline.machine_runs import machine_case, steady_run
+
+    speed = units.to_si(args.speed, "speed", "--speed")
+    amounts, station = parse_unbalances(args.unbalance)
+    if len(amounts) != 1:
+        print("tpjb simulate: give one unbalance amount", file=sys.stderr)
+        return 2
+    try:
+        settle = units.to_si(args.settle, "time", "--settle")
+        p_cav = _cavitation_pressure(args)
+        result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
+                            progress=not args.no_progress, settle_time=settle, start=args.start,
+                            cavitation_pressure=p_cav)
+    except SimulationError as exc:
+        print(f"tpjb simulate: {exc}", file=sys.stderr)
+        part = exc.partial
+        if args.out and part is not None:
+            print(f"partial results written to {part.save(args.out)}", file=sys.stderr)
+        if args.plot and part is not None and part.t.shape[0] > 8:
+            from tpjb.validation.plots.transient import machine_orbit_figure
+
+            machine_orbit_figure(part, machine_case(args.case).machine, 3, args.plot)
+            print(f"figure of the run up to the stop written to {args.plot}", file=sys.stderr)
+        return 1
+    _machine_summary(result)
+    if args.out:
+        print(f"results written to {result.save(args.out)}")
+    if args.plot:
+        from tpjb.validation.plots.transient import machine_orbit_figure
+
+        machine_orbit_figure(result, machine_case(args.case).machine, 3, args.plot)
+        print(f"figure written to {args.plot}")
+    return 0
+
+
+def _startup_one(job: tuple) -> tuple[str, str]:
+    """Worker (own process): one unbalance level; returns (path written, error text or '')."""
+    case, amount, station, start, end, rate, cells, path, settle, resume, p_cav = job
+    from tpjb.nonlinear.errors import SimulationError
+    from tpjb.validation.pipeline.machine_runs import startup_run
+
+    try:
+        r = startup_run(case, amount, start, end, rate, station, cells, checkpoint=path,
+                        settle_time=settle, resume=resume, cavitation_pressure=p_cav)
+    except SimulationError as exc:
+        if exc.partial is not None and hasattr(exc.partial, "rev_time"):
+            exc.partial.save(path)          # the message promises the partial results
+        return path, str(exc)
+    r.save(path)
+    return path, ""
+
+
+def _cavitation_pressure(args) -> float | None:
+    """--cavitation-pressure in Pa (gauge), checked <= 0 here so that the message names the
+    option, not a field deep in the bearing model; None when not given."""
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.reference import units
+
+    if args.cavitation_pressure is None:
+        return None
+    p = units.to_si(args.cavitation_pressure, "pressure", "--cavitation-pressure")
+    if not p <= 0.0:
+        raise InputError("--cavitation-pressure", args.cavitation_pressure,
+                         "a gauge pressure <= 0 (e.g. '-14.7 psi': cavitation at absolute zero "
+                         "with the pad edges at ambient pressure)")
+    return p
+
+
+def _cmd_startup(args) -> int:
+    from concurrent.futures import ProcessPoolExecutor
+
+    from tpjb.nonlinear.results import MachineResult, speed_response
+    from tpjb.reference import units
+
+    amounts, station = parse_unbalances(args.unbalance)
+    start = units.to_si(args.from_speed, "speed", "--from")
+    end = units.to_si(args.to_speed, "speed", "--to")
+    rate = units.to_si(args.rate, "angular_acceleration", "--rate")
+    if not rate > 0:
+        print("tpjb startup: --rate must be > 0", file=sys.stderr)
+        return 2
+    rate = math.copysign(rate, end - start)
+    os.makedirs(args.out, exist_ok=True)
+    ozin = 0.0254 * 0.028349523125
+    labels = [f"{a / ozin:g} oz in" for a in amounts]
+    settle = units.to_si(args.settle, "time", "--settle")
+    p_cav = _cavitation_pressure(args)
+    jobs = [(args.case, a, station, start, end, rate, args.cells,
+             os.path.join(args.out, f"startup_{args.case}_{a / ozin:g}ozin.npz"), settle,
+             args.resume, p_cav)
+            for a in amounts]
+    n_jobs = max(1, min(args.jobs or (os.cpu_count() or 1), len(jobs)))
+    print(f"{len(jobs)} startup runs {start * 30 / math.pi:.0f} -> {end * 30 / math.pi:.0f} rpm "
+          f"in {n_jobs} processes")
+    if n_jobs == 1:
+        outcomes = [_startup_one(j) for j in jobs]
+    else:
+        with ProcessPoolExecutor(max_workers=n_jobs) as pool:
+            outcomes = list(pool.map(_startup_one, jobs))
+    results = {}
+    amount_of = {}
+    failed = 0
+    for label, amount, (path, err) in zip(labels, amounts, outcomes):
+        if err:
+            failed += 1
+            print(f"{label}: STOPPED: {err} (partial results in {path})", file=sys.stderr)
+            if not os.path.isfile(path):
+                continue
+            r = MachineResult.load(path)
+            if r.rev_time.shape[0] < 3:
+                continue
+            label = f"{label} (stopped at {r.speed[-1] * 30 / math.pi:.0f} rpm)"
+        else:
+            r = MachineResult.load(path)
+        results[label] = r
+        amount_of[label] = amount
+        for b, name in enumerate(r.bearings):
+            s = speed_response(r, b)
+            C = r.metadata["clearances_m"][b]
+            print(f"{label:>10s} {name:>14s}: peak at {s['peak_speed'] * 30 / math.pi:6.0f} rpm, "
+                  f"half pk-pk {100 * s['peak_half_pp'] / C:5.1f} % of C_b, dynamic load "
+                  f"{s['peak_dynamic_load'] / LBF:6.0f} lbf, pivot unloaded over "
+                  f"{100 * s['unloaded_speed_fraction']:.1f} % of the speed range, "
+                  f"{len(s['jumps'])} jumps; wall {r.metadata['solver']['wall_s']:.0f} s")
+    if args.plot and results:
+        from tpjb.validation.plots.transient import startup_figure, startup_summary_figure
+
+        p1 = os.path.join(args.out, "startup_response.png")
+        p2 = os.path.join(args.out, "startup_summary.png")
+        startup_figure(results, p1)
+        startup_summary_figure(results, amount_of, p2)
+        print(f"figures written to {p1}, {p2}")
+    return 1 if failed else 0
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("orbit", help="steady orbit of a bearing case under a rotating load")
+    p.add_argument("case", metavar="CASE", help="bearing case name or .toml path")
+    p.add_argument("--speed", help="shaft speed with units, e.g. 3600rpm (default: the case's)")
+    p.add_argument("--rotating-load", required=True, help="synchronous rotating load, e.g. 2000lbf")
+    p.add_argument("--revolutions", type=int, default=50, help="at most N revolutions (default 50)")
+    p.add_argument("--cells", type=int, default=None, help="film cells per pad (default: case)")
+    p.add_argument("--plot", metavar="F.png", help="write the orbit and pivot-load figure")
+    p.add_argument("--out", metavar="F.npz", help="write the result file (npz + JSON metadata)")
+    p.add_argument("--json", action="store_true", help="also print the summary as JSON")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_orbit)
+
+    p = subparsers.add_parser("simulate", help="machine case at constant speed with unbalance")
+    p.add_argument("case", metavar="CASE", help="machine case name or .toml path")
+    p.add_argument("--speed", required=True, help="shaft speed, e.g. 6300rpm")
+    p.add_argument("--unbalance", required=True, help="e.g. '20 oz*in @ impeller'")
+    p.add_argument("--revolutions", type=int, default=40, help="revolutions to run (default 40)")
+    p.add_argument("--cells", type=int, default=None, help="film cells per pad (default: case)")
+    p.add_argument("--plot", metavar="F.png", help="orbit and pivot-load figure of every bearing")
+    p.add_argument("--out", metavar="F.npz", help="write the result file")
+    p.add_argument("--settle", default="3s", help="longest settle to the static equilibrium "
+                   "(default 3s; stops earlier once converged)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--start", choices=("synchronous", "rest"), default="synchronous",
+                   help="initial state: the linear steady synchronous orbit (default) or rest at "
+                        "the static equilibrium (unbalance as a step load)")
+    p.add_argument("--cavitation-pressure", default=None, metavar="P",
+                   help="what-if: replace every bearing's film cavitation pressure (gauge, <= 0), "
+                        "e.g. '-14.7 psi' (default: the case file's)")
+    p.set_defaults(func=_cmd_simulate)
+
+    p = subparsers.add_parser("startup", help="speed ramps of a machine case, one per unbalance")
+    p.add_argument("case", metavar="CASE", help="machine case name or .toml path")
+    p.add_argument("--unbalance", required=True, help="e.g. '5,10,15,20 oz*in @ impeller'")
+    p.add_argument("--from", dest="from_speed", required=True, help="start speed, e.g. 500rpm")
+    p.add_argument("--to", dest="to_speed", required=True, help="end speed, e.g. 6930rpm")
+    p.add_argument("--rate", required=True, help="ramp rate, e.g. 300rpm/s")
+    p.add_argument("--out", default="startup", metavar="DIR", help="output folder (default startup)")
+    p.add_argument("--plot", action="store_true", help="write the response and summary figures")
+    p.add_argument("--jobs", type=int, default=None, help="parallel processes (default: cores)")
+    p.add_argument("--cells", type=int, default=None, help="film cells per pad (default: case)")
+    p.add_argument("--settle", default="3s", help="longest settle to the static equilibrium at "
+                   "the start speed (default 3s; stops earlier once converged)")
+    p.add_argument("--resume", action="store_true",
+                   help="continue interrupted runs from their checkpoint files in DIR")
+    p.add_argument("--cavitation-pressure", default=None, metavar="P",
+                   help="what-if: replace every bearing's film cavitation pressure (gauge, <= 0), "
+                        "e.g. '-14.7 psi' (default: the case file's)")
+    p.set_defaults(func=_cmd_startup)

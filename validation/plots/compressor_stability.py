@@ -1,0 +1,79 @@
+"""Figures of the compressor-stability study, drawn from its StudyResult table (matplotlib, Agg):
+(1) least-stable log decrement and frequency vs speed per configuration; (2) the 6300 rpm
+sensitivity of the least-stable log decrement (horizontal bars, baseline line, zero line);
+(3) the per-element / per-pad log-decrement contributions of the baseline least-stable mode."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from tpjb.validation.plots.figure import pyplot, save
+
+COLORS = {"compressor_original": "tab:red", "compressor_reduced": "tab:blue",
+          "compressor_alternate": "tab:green"}
+
+
+def compressor_stability_figures(result, directory) -> list[str]:
+    """Write the three figures into `directory`; returns their paths."""
+    plt = pyplot()
+    d = Path(directory)
+    paths = []
+
+    camp = [r for r in result.table if r["part"] == "campbell"]
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.5, 7.0), sharex=True)
+    for case, color in COLORS.items():
+        for rank, style in ((1, "-o"), (2, "--s")):
+            rows = sorted((r for r in camp if r["case"] == case and r["rank"] == rank),
+                          key=lambda r: r["speed_rpm"])
+            if not rows:
+                continue
+            s = [r["speed_rpm"] for r in rows]
+            lab = case.replace("compressor_", "") + (" (least stable)" if rank == 1 else " (2nd)")
+            a1.plot(s, [r["logdec"] for r in rows], style, color=color, ms=4, label=lab,
+                    alpha=1.0 if rank == 1 else 0.5)
+            a2.plot(s, [r["freq_cpm"] for r in rows], style, color=color, ms=4,
+                    alpha=1.0 if rank == 1 else 0.5)
+    a1.axhline(0.0, color="k", lw=0.8)
+    a1.set_ylabel("log decrement")
+    a1.legend(fontsize=7)
+    a1.grid(alpha=0.3)
+    a2.set_ylabel("damped frequency [cpm]")
+    a2.set_xlabel("speed [rpm]")
+    a2.grid(alpha=0.3)
+    fig.suptitle("Compressor, pad DOFs in the state: least-stable modes vs speed")
+    paths.append(save(fig, d / "compressor-stability-campbell.png", dpi=110))
+
+    sens = [r for r in result.table if r["part"] == "sensitivity"]
+    if sens:
+        base = next((r["logdec"] for r in sens if r["variant"] == "case default"), math.nan)
+        fig, ax = plt.subplots(figsize=(9.5, 0.35 * len(sens) + 1.5))
+        y = list(range(len(sens)))[::-1]
+        vals = [r["logdec"] if r.get("logdec") is not None and math.isfinite(r["logdec"]) else 0.0
+                for r in sens]
+        ax.barh(y, vals, color=["tab:green" if v > 0 else "tab:red" for v in vals])
+        for yi, r, v in zip(y, sens, vals):
+            txt = "no equilibrium" if r.get("error") else f"{v:+.3f}"
+            ax.text(v, yi, " " + txt, va="center", fontsize=7)
+        ax.set_yticks(y)
+        ax.set_yticklabels([r["variant"] for r in sens], fontsize=7)
+        ax.axvline(0.0, color="k", lw=0.8)
+        if math.isfinite(base):
+            ax.axvline(base, color="k", ls="--", lw=0.8)
+        ax.set_xlabel("least-stable log decrement at 6300 rpm (original)")
+        ax.grid(alpha=0.3, axis="x")
+        paths.append(save(fig, d / "compressor-stability-sensitivity.png", dpi=110))
+
+    en = [r for r in result.table if r["part"] == "energy"]
+    if en:
+        fig, ax = plt.subplots(figsize=(7.5, 0.3 * len(en) + 1.5))
+        y = list(range(len(en)))[::-1]
+        v = [r["logdec_contribution"] for r in en]
+        ax.barh(y, v, color=["tab:green" if x > 0 else "tab:red" for x in v])
+        ax.set_yticks(y)
+        ax.set_yticklabels([r["element"] for r in en], fontsize=7)
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_xlabel("contribution to the log decrement (exact energy split)")
+        ax.grid(alpha=0.3, axis="x")
+        paths.append(save(fig, d / "compressor-stability-energy.png", dpi=110))
+    return paths

@@ -1,0 +1,1 @@
+"""(module table follows in a later step)"""

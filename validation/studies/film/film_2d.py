@@ -1,0 +1,172 @@
+"""Study `film-2d`: the 1-D parabolic-profile film against the 2-D Reynolds reference.
+
+Two configurations, each over L/D in {0.25, 0.5, 0.75, 1.0, 1.5} and eccentricity ratio
+eps in {0.2, 0.5, 0.8}, steady, aligned journal, cavitation bound p_cav = 0 (gauge):
+
+* plain 360-degree journal without grooves (periodic film), journal displaced by eps C at an angle
+  of 34 degrees from the downward vertical (the direction is immaterial for a plain journal);
+* one centrally pivoted tilting pad (arc 75 deg, zero preload so that eps = e / C is unambiguous),
+  journal displaced by eps C towards the pivot; each model finds its own equilibrium tilt (film
+  moment about the pivot = 0), so the comparison is that of a free tilting pad: radial load and tilt.
+
+Metrics: load ratio (1-D load / 2-D load) per case, named `plain_load_ratio_LD{L/D}_e{eps}` and
+`pad_load_ratio_...`; the issue's headline metrics `load_ratio_LD0.5_e0.5` and `load_ratio_LD1.0_e0.8`
+(plain journal); attitude-angle differences (plain) and equilibrium-tilt ratios (pad).
+
+Tolerances, and why
+-------------------
+The 1-D model is not a discretisation of the 2-D problem but a one-term axial approximation
+(MODEL.md 1.1): it is exact in the short limit and exact in load in the long limit, and in between
+it constrains the axial shape, which makes the film stiffer -- it overpredicts load, increasingly
+with L/D and eps. So the tolerance is an accuracy specification, not a numerical error bound. It is
+set against the uncertainty of the inputs the user feeds the model, which the film error must not
+exceed: the load of a film scales as C^-2 and mu, and a typical machining/assembly tolerance of
++-0.25 mil on a 4-mil clearance (+-6 %) moves the load by +-12 %, while viscosity uncertain to
++-10 % (about +-3 C of film temperature for an ISO VG 32 oil) moves it by +-10 %; in quadrature
+about +-16 %. Hence |load ratio - 1| <= 0.15 for every case in the table. The attitude angle of the
+plain journal is held to 2 degrees (an attitude error of 2 degrees rotates the cross-coupled
+stiffness by about 3.5 % of the direct one, below the same input uncertainty), the pad's equilibrium
+tilt to 15 % like the load. The 2-D grid error (second order, measured in tests/reference) is below
+0.3 % at the quick grid and 0.05 % at the full grid, so it does not consume the tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import optimize
+
+from tpjb.nonlinear.bearing import Bearing, Lubricant
+from tpjb.nonlinear.film import FilmModel
+from tpjb.reference import reynolds2d
+from tpjb.validation.plots import film as plots_film
+from tpjb.validation.registry import StudyResult, check, study
+
+LD_VALUES = (0.25, 0.5, 0.75, 1.0, 1.5)
+ECCENTRICITIES = (0.2, 0.5, 0.8)
+LOAD_TOL = 0.15
+ATTITUDE_TOL_DEG = 2.0
+TILT_TOL = 0.15
+
+# A generic bearing of Table-1 size: D = 5 in, C = 4 mil, 3600 rpm, mu = 3e-6 reyn.
+DIAMETER = 0.127
+CLEARANCE = 1.016e-4
+VISCOSITY = 0.02068
+SPEED = 3600.0 * 2.0 * math.pi / 60.0
+DISPLACEMENT_ANGLE = -0.5 * math.pi + math.radians(34.0)
+
+
+def _plain(ld: float, cells: int) -> Bearing:
+    return Bearing("plain journal", 1, DIAMETER, ld * DIAMETER, 2.0 * math.pi, CLEARANCE,
+                   Lubricant(VISCOSITY), kind="plain", cells=cells)
+
+
+def _pad(ld: float, cells: int) -> Bearing:
+    return Bearing("single pad", 4, DIAMETER, ld * DIAMETER, math.radians(75.0), CLEARANCE,
+                   Lubricant(VISCOSITY), pivot_offset=0.5, preload=0.0, pad_thickness=0.0254,
+                   orientation="LOP", cells=cells)
+
+
+def plain_case(ld: float, eps: float, cells: int, grid: int) -> dict:
+    """1-D and 2-D load and attitude of a plain journal at (L/D, eps)."""
+    b = _plain(ld, cells)
+    x = eps * CLEARANCE * math.cos(DISPLACEMENT_ANGLE)
+    y = eps * CLEARANCE * math.sin(DISPLACEMENT_ANGLE)
+    f1 = FilmModel(b).evaluate(SPEED, (x, y, 0.0, 0.0)).force
+    r2 = reynolds2d.solve_plain(clearance=CLEARANCE, radius=b.radius, length=b.length,
+                                viscosity=VISCOSITY, omega=SPEED, x=x, y=y, n_theta=grid,
+                                n_z=_even(grid * 2 // 5))
+    # attitude: angle between the load (-F) and the displacement
+    att1 = _angle_between(-f1[0], -f1[1], x, y)
+    att2 = _angle_between(-r2.fx, -r2.fy, x, y)
+    return {"config": "plain", "L/D": ld, "eps": eps, "load_1d_N": float(np.hypot(*f1)),
+            "load_2d_N": r2.load, "load_ratio": float(np.hypot(*f1)) / r2.load,
+            "attitude_1d_deg": math.degrees(att1), "attitude_2d_deg": math.degrees(att2)}
+
+
+def pad_case(ld: float, eps: float, cells: int, grid: int) -> dict:
+    """Radial load and equilibrium tilt of a free, centrally pivoted pad in both models."""
+    b = _pad(ld, cells)
+    k = 0
+    phi = b.pivot_angles_rad[k]
+    x, y = eps * CLEARANCE * math.cos(phi), eps * CLEARANCE * math.sin(phi)
+    arm = b.radius + b.pad_thickness
+    fm = FilmModel(b)
+    half = 0.5 * b.pad_arc
+    # the trailing-edge film stays positive for |delta| below this bound
+    delta_max = 0.9 * CLEARANCE * (1.0 - eps * math.cos(half)) / (arm * math.sin(half))
+
+    def moment_1d(delta):
+        pads = np.zeros((b.n_pads, 4))
+        pads[k, 1] = delta
+        r = fm.evaluate(SPEED, (x, y, 0.0, 0.0), pads)
+        return r.moment[k], r.radial_force[k]
+
+    # A pad tilted far enough the other way has a fully diverging, pressure-free film (moment
+    # identically 0: a spurious root). The loaded equilibrium of a centrally pivoted pad has its
+    # minimum film downstream of the pivot, i.e. delta > 0 for ccw rotation (bearing.py signs).
+    d1 = optimize.brentq(lambda d: moment_1d(d)[0], 0.0, delta_max, xtol=1e-16, rtol=1e-12)
+    f1 = moment_1d(d1)[1]
+
+    def solve_2d(delta):
+        return reynolds2d.solve_bearing_pad(b, k, omega=SPEED, x=x, y=y, delta=delta,
+                                            n_theta=grid, n_z=_even(grid * 2 // 5))
+
+    lo, hi = _bracket(lambda d: solve_2d(d).moment, d1, 0.1 * abs(d1) + 1e-3 * delta_max,
+                      0.0, delta_max)
+    d2 = optimize.brentq(lambda d: solve_2d(d).moment, lo, hi, xtol=1e-16, rtol=1e-10)
+    f2 = solve_2d(d2).f_radial
+    return {"config": "pad", "L/D": ld, "eps": eps, "load_1d_N": float(f1), "load_2d_N": float(f2),
+            "load_ratio": float(f1 / f2), "tilt_1d_rad": float(d1), "tilt_2d_rad": float(d2)}
+
+
+def _bracket(f, x0: float, width: float, lower: float, upper: float) -> tuple[float, float]:
+    """An interval around x0 (within [lower, upper]) where f changes sign, widening by 2 each try."""
+    for _ in range(20):
+        lo, hi = max(x0 - width, lower), min(x0 + width, upper)
+        if f(lo) * f(hi) <= 0.0:
+            return lo, hi
+        width *= 2.0
+    raise RuntimeError(f"no sign change of the 2-D pad moment near tilt {x0:.4g} rad")
+
+
+def _even(n: int) -> int:
+    return max(2, n + (n % 2))
+
+
+def _angle_between(ax, ay, bx, by) -> float:
+    return math.atan2(abs(ax * by - ay * bx), ax * bx + ay * by)
+
+
+@study("film-2d", "1-D parabolic film vs 2-D Reynolds: plain journal and tilting pad over L/D, eps",
+       plot=plots_film.film_2d_figure)
+def run(quick: bool = False) -> StudyResult:
+    cells, grid = (120, 120) if quick else (240, 240)
+    rows, metrics, tolerances = [], {}, {}
+    for ld in LD_VALUES:
+        for eps in ECCENTRICITIES:
+            tag = f"LD{ld:g}_e{eps:g}"
+            p = plain_case(ld, eps, cells, grid)
+            rows.append(p)
+            metrics[f"plain_load_ratio_{tag}"] = p["load_ratio"]
+            metrics[f"plain_attitude_diff_deg_{tag}"] = p["attitude_1d_deg"] - p["attitude_2d_deg"]
+            q = pad_case(ld, eps, cells, grid)
+            rows.append(q)
+            metrics[f"pad_load_ratio_{tag}"] = q["load_ratio"]
+            metrics[f"pad_tilt_ratio_{tag}"] = q["tilt_1d_rad"] / q["tilt_2d_rad"]
+    metrics["load_ratio_LD0.5_e0.5"] = metrics["plain_load_ratio_LD0.5_e0.5"]
+    metrics["load_ratio_LD1.0_e0.8"] = metrics["plain_load_ratio_LD1_e0.8"]
+    targets = {}
+    for name in metrics:
+        if "ratio" in name:
+            targets[name] = 1.0
+            tolerances[name] = LOAD_TOL if "load" in name else TILT_TOL
+        else:
+            tolerances[name] = ATTITUDE_TOL_DEG
+    passed, message = check(metrics, tolerances, targets)
+    worst = max((abs(metrics[n] - 1.0), n) for n in metrics if "load_ratio" in n)
+    message = (f"{message}; largest load error {worst[0] * 100:.1f} % ({worst[1]}), "
+               f"1-D cells {cells}, 2-D grid {grid} x {_even(grid * 2 // 5)}")
+    return StudyResult("film-2d", passed, metrics, tolerances, rows, message=message,
+                       targets=targets)

@@ -1,0 +1,223 @@
+"""Study `instability-growth`: the original compressor's predicted instability, checked by three
+routes, and where the nonlinear whirl it starts ends.
+
+Question. `compressor-stability` predicts, with the linear pad-DOF model, that the ORIGINAL
+compressor (original rotor and bearings) has a growing backward mode at 6300 rpm (about
+2034 cpm, log dec -0.43), driven by the tilt lag of the lightly loaded zero-preload coupling-end
+pads. The nonlinear runs of that machine (`tpjb simulate` / `tpjb startup`) end in a film contact.
+Is that the same instability, seen by the transient model itself, or an artefact of the runs?
+Self-excited vibration of statically unloaded tilting pads is a documented phenomenon (Adams and
+Payandeh, "Self-excited vibration of statically unloaded pads in tilting-pad journal bearings",
+ASME J. Lubrication Technology 105(3), 1983: a sub-synchronous motion of unloaded pads, with
+damage to them); preload is the usual cure (`compressor-stability`, sensitivity part).
+
+Three routes to the least-stable eigenvalue lambda = sigma + j omega at speed Omega:
+
+1. linear: the linear model with pad DOFs (`tpjb.linear.padded_system`: each bearing's static
+   equilibrium and its K, C by perturbation, full FE rotor matrices, casing), the mode of
+   smallest log decrement (`compressor_stability.modes_at`);
+2. jacobian: the transient's own equations (`tpjb.nonlinear.machine_system`, modal rotor cut at
+   80 x Omega, the model default) at their own static equilibrium (Newton,
+   `tpjb.linear.machine_statics`), eigenvalues of the structured Jacobian dy'/dy; the rightmost
+   oscillatory one;
+3. transient: the nonlinear time integration (`tpjb.nonlinear.runs.run_machine`, ode23s) from
+   that equilibrium displaced along the real part of the route-2 eigenvector, scaled to 1e-4 C_b
+   at the journals; sigma and omega from successive maxima of the coupling-end journal y:
+   sigma = ln(x_i+1 / x_i) / (t_i+1 - t_i), omega = 2 pi / (t_i+1 - t_i), averaged over the
+   maxima below 2e-3 C_b (the linear regime).
+
+Judged (tolerances and why):
+* jacobian vs linear: |d sigma| / |sigma| <= 1 %, |d omega| / omega <= 0.5 %. The two share the
+  film and pivot laws but nothing else (equilibrium solver, differencing, rotor matrices). What
+  separates them is the modal truncation of the transient's rotor: the default cut-off (80 x the
+  top speed) holds the journal response to 1 % of the full FE model (`machine_system`
+  DEFAULT_CUTOFF_FACTOR); the finite-difference steps (central 1e-4 relative in the linear model,
+  forward 1e-7 in the Jacobian) add ~1e-4.
+* transient vs jacobian: |d sigma| / |sigma| <= 0.5 %, |d omega| / omega <= 0.05 %. Same
+  equations, so only the integrator and the amplitude separate them. ode23s is second order:
+  at h = T_rev / 100 the relative error in lambda is ~ (omega h)^2 / 12 = 3e-5; the orbit stays
+  below 2e-3 C_b in the fit window, where the amplitude dependence measured here is below 1e-3
+  of sigma (sigma falls by 0.1 % between 1e-4 and 6e-3 C_b).
+
+Reported, not judged: where the whirl ends. The same integration is continued (case tolerances)
+until it stops or 2 s have passed; the table gives the largest journal radius per revolution
+(coupling end, % of C_b), the pivot loads, and the run's end: with the case inputs it grows into
+a pivot-unloading whirl and ends in a film contact on a statically unloaded (dry) pad of the
+coupling end, the event that stops `tpjb simulate` and `tpjb startup` on this machine. Full run:
+also 5000 rpm, and the onset speed (sigma = 0) by bisection on routes 1 and 2.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+
+from tpjb.linear.machine_statics import jacobian_modes
+from tpjb.nonlinear.errors import SimulationError
+from tpjb.nonlinear.integrate import Tolerance
+from tpjb.nonlinear.runs import run_machine
+from tpjb.validation.studies.stability.compressor import modes_at, peaks
+from tpjb.validation.plots.instability import instability_growth_figures
+from tpjb.validation.registry import StudyResult, check, study
+from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
+                                                   machine_equilibrium, machine_system)
+
+RPM = math.pi / 30.0
+CASE = "compressor_original"
+CUTOFF_FACTOR = 80.0          # the model default (machine_system.DEFAULT_CUTOFF_FACTOR)
+START_AMPLITUDE = 1e-4        # of C_b at the journals
+FIT_LIMIT = 2e-3              # of C_b: maxima above this are left out of the fit
+GROWTH_TOLERANCE = Tolerance(rtol=1e-6, h_max_fraction=1.0 / 100.0)
+LBF = 4.4482216152605
+
+
+def linear_mode(machine, speed: float, pad_gravity: float = 0.0) -> complex:
+    """Route 1: least-stable rotor eigenvalue of the linear pad-DOF model [1/s]; pad_gravity: the
+    pads' own weight in the linear statics (`tpjb.linear.bearing_model`; default off)."""
+    from tpjb.linear.padded_system import BearingModels
+
+    md = modes_at(machine, speed, models=BearingModels(machine, pad_gravity=pad_gravity))
+    return complex(md.lam[md.order()[0]])
+
+
+def transient_mode(case: str, speed: float, cavitation_pressure: float | None = None):
+    """Route 2: (system, equilibrium state, eigenvalue, eigenvector) of the rightmost oscillatory
+    eigenvalue of the transient's Jacobian at its Newton equilibrium (cavitation_pressure: the
+    `machine_runs.machine_case` what-if)."""
+    ms = machine_system(case, speed, cutoff_factor=CUTOFF_FACTOR,
+                        cavitation_pressure=cavitation_pressure)
+    y, info = machine_equilibrium(case, speed, cutoff_factor=CUTOFF_FACTOR,
+                                  cavitation_pressure=cavitation_pressure)
+    if not (info["converged"] and info["method"].startswith("Newton")):
+        raise RuntimeError(f"{case} at {speed / RPM:.0f} rpm: machine statics did not converge")
+    lam, vec = rightmost_mode(ms, y)
+    return ms, y, lam, vec
+
+
+def rightmost_mode(ms, y) -> tuple[complex, np.ndarray]:
+    """(eigenvalue, eigenvector) of the transient's Jacobian at y with the largest real part among
+    the oscillatory ones (Im > 1e-6 of the largest |lambda|: leaves out the exact zeros of dry pads)."""
+    lam, vec = jacobian_modes(ms, y)
+    k = int(np.flatnonzero(lam.imag > 1e-6 * np.abs(lam).max())[0])   # rightmost first
+    return complex(lam[k]), vec[:, k]
+
+
+def free_growth(ms, y_eq, lam: complex, vec: np.ndarray, periods: float) -> dict:
+    """Route 3: integrate from y_eq + a Re(vec) (journal amplitude START_AMPLITUDE C_b) for
+    `periods` mode periods; sigma, omega from the coupling-end journal's maxima (module doc)."""
+    C = ms.blocks[0].clearance
+    jmap = ms.journal_matrix()
+    jv = jmap @ vec
+    a = START_AMPLITUDE * C / float(np.max(np.abs(jv)))
+    T = 2 * math.pi / lam.imag
+    r = run_machine(ms, y_eq + a * np.real(vec), periods * T, chunks=1, progress=False,
+                    tolerance=GROWTH_TOLERANCE, dt_out=T / 200)
+    if not np.allclose(np.diff(r.t), T / 200, rtol=1e-9):
+        raise RuntimeError("records are not uniformly spaced")
+    x = (jmap[0, 1] @ r.state.T) - jmap[0, 1] @ y_eq
+    tp, xp = peaks(r.t, x)
+    keep = xp < FIT_LIMIT * C
+    tp, xp = tp[keep], xp[keep]
+    dt = np.diff(tp)
+    return {"sigma": float(np.mean(np.log(xp[1:] / xp[:-1]) / dt)),
+            "omega": float(np.mean(2 * math.pi / dt)), "n_peaks": int(tp.size),
+            "first_peak_C": float(xp[0] / C), "last_peak_C": float(xp[-1] / C),
+            "peaks": list(zip(tp.tolist(), (xp / C).tolist())), "end_state": r.state[-1].copy()}
+
+
+def whirl_outcome(ms, y, speed: float, t_max: float) -> dict:
+    """Continue the free whirl (case tolerances) until the run stops or t_max [s]; per-revolution
+    largest journal radius (% C_b per bearing) and pivot-load range [lbf], and how it ended."""
+    T = 2 * math.pi / speed
+    try:
+        r = run_machine(ms, y, t_max, chunks=10, progress=False, tolerance=MACHINE_TOLERANCE,
+                        dt_out=T / 64)
+        status, message = "ran to the end", ""
+    except SimulationError as e:
+        r = e.partial
+        status, message = "stopped", e.reason
+    Cs = np.array([b.clearance for b in ms.blocks])
+    jp = np.array([ms.journal_positions(s) for s in r.state])
+    rad = np.hypot(jp[..., 0], jp[..., 1]) / Cs
+    rev = np.floor(r.t / T).astype(int)
+    rows = []
+    for k in np.unique(rev):
+        sel = rev == k
+        rows.append({"part": "outcome", "revolution": int(k),
+                     **{f"max_radius_pct_{b.name}": 100 * float(rad[sel, i].max())
+                        for i, b in enumerate(ms.machine.bearings)},
+                     "max_pivot_load_lbf": float(r.pivot_load[sel].max() / LBF),
+                     "min_pivot_load_lbf": float(r.pivot_load[sel].min() / LBF)})
+    return {"status": status, "message": message, "t_end": float(r.t[-1]), "rows": rows,
+            "max_radius_pct": [100 * float(rad[:, i].max()) for i in range(len(ms.blocks))]}
+
+
+def _onset(f, lo: float, hi: float, steps: int) -> float:
+    """Speed [rad/s] where sigma = Re f(speed) changes sign in [lo, hi] (bisection)."""
+    s_lo, s_hi = f(lo).real, f(hi).real
+    if s_lo * s_hi > 0:
+        return math.nan
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        s = f(mid).real
+        if s * s_lo > 0:
+            lo, s_lo = mid, s
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+@study("instability-growth", "original compressor instability: linear pad-DOF model vs the "
+       "transient's Jacobian vs its time integration, and where the nonlinear whirl ends",
+       plot=instability_growth_figures)
+def run(quick: bool = False) -> StudyResult:
+    t0 = time.perf_counter()
+    machine = machine_case(CASE).machine
+    speeds = (6300.0,) if quick else (5000.0, 6300.0)
+    metrics, tolerances, table = {}, {}, []
+    for rpm in speeds:
+        w = rpm * RPM
+        tag = f"{rpm:.0f}"
+        lam1 = linear_mode(machine, w)
+        ms, y_eq, lam2, vec = transient_mode(CASE, w)
+        g = free_growth(ms, y_eq, lam2, vec, periods=12.0 if quick else 16.0)
+        for route, s, om in (("linear", lam1.real, lam1.imag), ("jacobian", lam2.real, lam2.imag),
+                             ("transient", g["sigma"], g["omega"])):
+            table.append({"part": "modes", "speed_rpm": rpm, "route": route, "sigma_1_s": s,
+                          "freq_cpm": om * 60 / (2 * math.pi),
+                          "logdec": -2 * math.pi * s / om})
+        metrics[f"sigma_linear_{tag}"] = lam1.real
+        metrics[f"sigma_jacobian_{tag}"] = lam2.real
+        metrics[f"sigma_transient_{tag}"] = g["sigma"]
+        metrics[f"freq_cpm_{tag}"] = lam2.imag * 60 / (2 * math.pi)
+        metrics[f"jacobian_vs_linear_sigma_rel_{tag}"] = abs(lam2.real - lam1.real) / abs(lam1.real)
+        metrics[f"jacobian_vs_linear_omega_rel_{tag}"] = abs(lam2.imag - lam1.imag) / lam1.imag
+        metrics[f"transient_vs_jacobian_sigma_rel_{tag}"] = abs(g["sigma"] - lam2.real) / abs(lam2.real)
+        metrics[f"transient_vs_jacobian_omega_rel_{tag}"] = abs(g["omega"] - lam2.imag) / lam2.imag
+        metrics[f"fit_peaks_{tag}"] = g["n_peaks"]
+        tolerances.update({f"jacobian_vs_linear_sigma_rel_{tag}": 0.01,
+                           f"jacobian_vs_linear_omega_rel_{tag}": 0.005,
+                           f"transient_vs_jacobian_sigma_rel_{tag}": 0.005,
+                           f"transient_vs_jacobian_omega_rel_{tag}": 5e-4})
+        table += [{"part": "growth peaks", "speed_rpm": rpm, "t_s": t, "peak_pct_C": 100 * p}
+                  for t, p in g["peaks"]]
+        if rpm == 6300.0:
+            out = whirl_outcome(ms, g["end_state"], w, t_max=2.0)
+            table += [{**row, "speed_rpm": rpm} for row in out["rows"]]
+            metrics["outcome_stopped"] = float(out["status"] == "stopped")
+            metrics["outcome_time_s"] = out["t_end"]
+            for b, rmax in zip(ms.machine.bearings, out["max_radius_pct"]):
+                metrics[f"outcome_max_radius_pct_{b.name}"] = rmax
+            outcome = f"{out['status']} {out['t_end']:.3f} s after the fit window" + (
+                f" ({out['message']})" if out["message"] else "")
+    if not quick:
+        metrics["onset_rpm_linear"] = _onset(lambda w: linear_mode(machine, w),
+                                             3000 * RPM, 5000 * RPM, 7) / RPM
+        metrics["onset_rpm_jacobian"] = _onset(lambda w: transient_mode(CASE, w)[2],
+                                               3000 * RPM, 5000 * RPM, 7) / RPM
+    metrics["seconds"] = time.perf_counter() - t0
+    passed, msg = check(metrics, tolerances)
+    return StudyResult("instability-growth", passed, metrics, tolerances, table,
+                       message=f"{msg}; free whirl at 6300 rpm: {outcome}")
