@@ -37,13 +37,42 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.linear.equilibrium import EquilibriumResult, solve_equilibrium
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.pad import pad_inertia
 
 COEFF_NAMES = ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy")
+
+
+def coupled_dofs(K: np.ndarray, C: np.ndarray) -> np.ndarray:
+    """bool[n]: the DOFs of a bearing model (K, C (n, n), journal x, y first) that couple to
+    anything. The journal always does; a pad DOF does not when its rows and columns of K are all
+    below 1e-14 max|K| and those of C are exactly zero (a pad whose film and pivot carry nothing).
+    Such a DOF has no stiffness, damping or coupling: it is dropped before the pads are
+    eliminated (its diagonal block would be singular)."""
+    n = K.shape[0]
+    act = np.ones(n, dtype=bool)
+    scale = max(float(np.max(np.abs(K))), 1e-300)
+    for i in range(2, n):
+        row = np.abs(K[i]) + np.abs(K[:, i])
+        crow = np.abs(C[i]) + np.abs(C[:, i])
+        if np.all(row <= 1e-14 * scale) and np.all(crow == 0.0):
+            act[i] = False
+    return act
+
+
+def reduced_impedance(Z: np.ndarray, n_journal: int = 2) -> np.ndarray:
+    """Dynamic stiffness seen by the journal of a model with internal (pad) DOFs: the Schur
+    complement Z_jj - Z_jp Z_pp^-1 Z_pj of Z (complex, square; the first `n_journal` rows and
+    columns are the journal x, y). For Z = K + j omega C - omega^2 M (or K + s C + s^2 M at the
+    Laplace variable s = j omega) it is K(omega) + j omega C(omega) of the module docstring."""
+    Z = np.asarray(Z, dtype=complex)
+    if Z.shape[0] == n_journal:
+        return Z.copy()
+    j, p = slice(0, n_journal), slice(n_journal, Z.shape[0])
+    return Z[j, j] - Z[j, p] @ np.linalg.solve(Z[p, p], Z[p, j])
 
 
 @dataclass(frozen=True)
@@ -95,26 +124,14 @@ class FullCoefficients:
         """Z(omega) = K + i omega C - omega^2 M, complex128[n_dof, n_dof]."""
         return self.K + 1j * omega * self.C - omega * omega * self.M
 
-    def _active(self) -> np.ndarray:
-        """Pad DOFs that couple to anything (rows and columns not all zero)."""
-        n = len(self.dof_names)
-        act = np.ones(n, dtype=bool)
-        scale = max(float(np.max(np.abs(self.K))), 1e-300)
-        for i in range(2, n):
-            row = np.abs(self.K[i]) + np.abs(self.K[:, i])
-            crow = np.abs(self.C[i]) + np.abs(self.C[:, i])
-            if np.all(row <= 1e-14 * scale) and np.all(crow == 0.0):
-                act[i] = False
-        return act
+    def active(self) -> np.ndarray:
+        """bool[n_dof]: the DOFs that couple (`coupled_dofs` of K, C)."""
+        return coupled_dofs(self.K, self.C)
 
     def reduced_impedance(self, omega: float) -> np.ndarray:
-        """Z_r(omega) = Z_jj - Z_jp Z_pp^-1 Z_pj, complex128[2, 2]."""
-        act = self._active()
-        Z = self.impedance(omega)[np.ix_(act, act)]
-        if Z.shape[0] == 2:
-            return Z.copy()
-        Zjj, Zjp, Zpj, Zpp = Z[:2, :2], Z[:2, 2:], Z[2:, :2], Z[2:, 2:]
-        return Zjj - Zjp @ np.linalg.solve(Zpp, Zpj)
+        """Z_r(omega) = Z_jj - Z_jp Z_pp^-1 Z_pj over the coupled DOFs, complex128[2, 2]."""
+        act = self.active()
+        return reduced_impedance(self.impedance(omega)[np.ix_(act, act)])
 
     def reduce(self, whirl_ratio: float = 1.0) -> ReducedCoefficients:
         """2x2 K(omega), C(omega) at omega = whirl_ratio * Omega (synchronous by default)."""
@@ -130,7 +147,7 @@ class FullCoefficients:
                                    speed=speed, whirl_ratio=float(whirl_ratio))
 
 
-def mass_matrix(system: BearingSystem) -> np.ndarray:
+def mass_matrix(system: BearingForceModel) -> np.ndarray:
     """M = diag(0, 0, m_pad at xi_k, I_eff at delta_k), float64[n_dof, n_dof] [kg, kg m^2]."""
     M = np.zeros((system.n_dof, system.n_dof))
     b = system.bearing
@@ -145,17 +162,17 @@ def mass_matrix(system: BearingSystem) -> np.ndarray:
     return M
 
 
-def full_coefficients(equilibrium: EquilibriumResult, system: BearingSystem, *,
+def full_coefficients(equilibrium: EquilibriumResult, system: BearingForceModel, *,
                       rel_step: float = 1e-4) -> FullCoefficients:
     """Full K, C (central differences of the film + Hertz pivot stiffness) and M about `equilibrium`.
 
-    system: the BearingSystem the equilibrium was solved with (same film backend). rel_step: the
+    system: the BearingForceModel the equilibrium was solved with (same film backend). rel_step: the
     relative perturbation (module docstring); results are flat over 1e-6 ... 1e-3 (tests).
     """
     if not (isinstance(rel_step, (int, float)) and 1e-9 < rel_step < 0.1):
         raise InputError("rel_step", rel_step, "a relative step in (1e-9, 0.1)")
     if tuple(system.dof_names) != tuple(equilibrium.dof_names):
-        raise InputError("system", system, "the BearingSystem the equilibrium was solved with")
+        raise InputError("system", system, "the BearingForceModel the equilibrium was solved with")
     K, C = system.derivative_matrices(equilibrium.speed, equilibrium.q, rel_step=rel_step)
     return FullCoefficients(dof_names=tuple(system.dof_names), K=K, C=C, M=mass_matrix(system),
                             equilibrium=equilibrium, rel_step=float(rel_step))
@@ -187,7 +204,7 @@ class BearingPoint:
 
 
 def bearing_coefficients(bearing: Bearing, speed: float, load, *, whirl_ratio: float = 1.0,
-                         film_backend=None, system: BearingSystem | None = None,
+                         film_backend=None, system: BearingForceModel | None = None,
                          rel_step: float = 1e-4, start=None, pad_gravity: float = 0.0,
                          **equilibrium_options) -> BearingPoint:
     """Equilibrium + full + reduced coefficients of `bearing` at `speed` [rad/s] under `load` [N].
@@ -196,7 +213,7 @@ def bearing_coefficients(bearing: Bearing, speed: float, load, *, whirl_ratio: f
     film_backend / system / pad_gravity: as `solve_equilibrium`; start: a DOF vector (e.g. the
     previous speed's).
     """
-    sysm = system if system is not None else BearingSystem(bearing, film_backend, pad_gravity)
+    sysm = system if system is not None else BearingForceModel(bearing, film_backend, pad_gravity)
     eq = solve_equilibrium(bearing, speed, load, system=sysm, start=start, **equilibrium_options)
     full = full_coefficients(eq, sysm, rel_step=rel_step)
     return BearingPoint(eq, full, full.reduce(whirl_ratio))
@@ -230,7 +247,7 @@ def coefficient_sweep(bearing: Bearing, speeds, load, *, whirl_ratio: float = 1.
     sp = np.asarray(speeds, dtype=float).reshape(-1)
     if sp.size == 0 or not np.all(np.isfinite(sp)) or np.any(sp <= 0):
         raise InputError("speeds", speeds, "one or more finite speeds > 0 rad/s")
-    sysm = BearingSystem(bearing, film_backend)
+    sysm = BearingForceModel(bearing, film_backend)
     points, start = [], None
     for s in sp:
         p = bearing_coefficients(bearing, float(s), load, whirl_ratio=whirl_ratio, system=sysm,

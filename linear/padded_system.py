@@ -33,7 +33,7 @@ nothing (all K, C rows and columns zero) are dropped, as in `FullCoefficients.re
 (their mass is then not carried either).
 
 Eliminating the pad DOFs of a harmonic motion e^{s t} gives exactly the Schur complement
-Z_b(s) = Z_jj - Z_jp Z_pp^-1 Z_pj of Z(s) = K_b + s C_b + s^2 M_b (`laplace_impedance`), so the
+Z_b(s) = Z_jj - Z_jp Z_pp^-1 Z_pj of Z(s) = K_b + s C_b + s^2 M_b (`BearingDofs.reduced_impedance`), so the
 synchronous response of this system equals the impedance-reduced response at s = j Omega, and its
 eigenvalues lambda are the roots of det(K + lambda C + lambda^2 M + sum_b D_b^T Z_b(lambda) D_b) = 0
 (`tpjb.linear.rotordynamics.campbell_frequency(..., complex_frequency=True)`, the independent route).
@@ -54,12 +54,15 @@ from dataclasses import dataclass
 import control
 import numpy as np
 
+from tpjb.linear.coefficients import coupled_dofs, reduced_impedance
 from tpjb.linear.rotordynamics import (CampbellResult, LinearSystem, build_system, campbell_loop,
                                        state_matrix, static_loads)
 from tpjb.linear.statespace import (UnbalanceResponse, _check_unbalances, _input_phasor, force_input,
                                     output_index, output_matrix)
 from tpjb.nonlinear.errors import InputError
+from tpjb.nonlinear.machine_system import pad_housing_mass
 from tpjb.nonlinear.rotor import Machine
+from tpjb.nonlinear.system import BearingBlock
 
 
 @dataclass(frozen=True)
@@ -88,22 +91,16 @@ class BearingDofs:
         """K + s C + s^2 M (complex (n, n)) at the Laplace variable s [1/s]."""
         return self.K + s * self.C + s * s * self.M
 
-
-def _active(K: np.ndarray, C: np.ndarray) -> np.ndarray:
-    """DOFs that couple (journal always; pad rows/columns of K, C not all zero)."""
-    n = K.shape[0]
-    act = np.ones(n, dtype=bool)
-    scale = max(float(np.max(np.abs(K))), 1e-300)
-    for i in range(2, n):
-        if np.all(np.abs(K[i]) + np.abs(K[:, i]) <= 1e-14 * scale) and \
-                np.all(np.abs(C[i]) + np.abs(C[:, i]) == 0.0):
-            act[i] = False
-    return act
+    def reduced_impedance(self, s: complex) -> np.ndarray:
+        """Z_b(s) = Z_jj - Z_jp Z_pp^-1 Z_pj, complex (2, 2) [N/m], of Z = `impedance(s)`
+        (`tpjb.linear.coefficients.reduced_impedance`); s = j omega gives K(omega) + j omega C(omega)
+        of the frequency-reduced coefficients."""
+        return reduced_impedance(self.impedance(s))
 
 
 def bearing_dofs(name: str, full, bearing) -> BearingDofs:
     """BearingDofs from a `FullCoefficients` of `bearing` (its pivot angles give e_k)."""
-    act = _active(full.K, full.C)
+    act = coupled_dofs(full.K, full.C)
     names = tuple(n for n, a in zip(full.dof_names, act) if a)
     phi = bearing.pivot_angles_rad
     kinds, dirs = [], []
@@ -119,34 +116,18 @@ def bearing_dofs(name: str, full, bearing) -> BearingDofs:
 
 def carried_pad_mass(bearing) -> np.ndarray:
     """sum_k m_pad (e_t e_t^T + l e_r e_r^T)(phi_k) (2, 2) [kg]: pad mass moving with the housing
-    (l = 1 when the pad translation is locked: rigid pivot or fixed pads); zero for plain bearings."""
-    from tpjb.nonlinear.pad import dof_locks, pad_inertia
-
-    out = np.zeros((2, 2))
+    (l = 1 when the pad translation is locked: rigid pivot or fixed pads); zero for plain bearings.
+    The transient's own matrix (`tpjb.nonlinear.machine_system.pad_housing_mass`) of this bearing
+    with the housing point's identity map H = I."""
     if bearing.kind == "plain":
-        return out
-    lock_xi, _ = dof_locks(bearing)
-    for k, phi in enumerate(bearing.pivot_angles_rad):
-        m = pad_inertia(bearing, k).mass
-        er = np.array([np.cos(phi), np.sin(phi)])
-        et = np.array([-np.sin(phi), np.cos(phi)])
-        out += m * (np.outer(et, et) + lock_xi * np.outer(er, er))
-    return out
+        return np.zeros((2, 2))
+    return pad_housing_mass([BearingBlock(bearing)], np.eye(2)[None])
 
 
 def constant_dofs(name: str, K, C) -> BearingDofs:
     """A bearing without pad DOFs: constant 2x2 (K, C) [N/m, N s/m]."""
     return BearingDofs(name=name, K=np.asarray(K, float), C=np.asarray(C, float), M=np.zeros((2, 2)),
                        kinds=(), directions=np.zeros((0, 2)), names=("x", "y"))
-
-
-def laplace_impedance(b: BearingDofs, s: complex) -> np.ndarray:
-    """Z_b(s) = Z_jj - Z_jp Z_pp^-1 Z_pj, complex (2, 2) [N/m], of Z = K + s C + s^2 M; s = j omega
-    gives K(omega) + j omega C(omega) of the frequency-reduced coefficients."""
-    Z = b.impedance(s)
-    if Z.shape[0] == 2:
-        return Z
-    return Z[:2, :2] - Z[:2, 2:] @ np.linalg.solve(Z[2:, 2:], Z[2:, :2])
 
 
 def turning_sense(machine: Machine) -> int:
@@ -224,7 +205,7 @@ class BearingModels:
     def impedance(self, speed: float, s: complex | None = None) -> list[np.ndarray]:
         """Z_b(s) per bearing at `speed` (s default j speed: the synchronous impedance)."""
         s = 1j * speed if s is None else s
-        return [laplace_impedance(b, s) for b in self.dofs(speed)]
+        return [b.reduced_impedance(s) for b in self.dofs(speed)]
 
     def synchronous(self, speed: float) -> list:
         """[(K(Omega), C(Omega))] per bearing: the synchronously reduced 2x2 coefficients (the

@@ -24,13 +24,14 @@ arg X)); a lagging response has arg < 0. Orbit ellipse of (X, Y): z = x + i y = 
 B e^{-i Omega t}, A = (X + iY)/2, B = (conj X + i conj Y)/2; semi-major |A| + |B|, semi-minor ||A| - |B||,
 forward (in the sense of rotation) when |A| > |B|, major axis at angle (arg A + arg B)/2 from +x.
 
-Bearing coefficient hook: `coefficients` as in `tpjb.nonlinear.supports.bearing_coefficients`,
+Bearing coefficient hook: `coefficients` as in `tpjb.nonlinear.supports.coefficient_pairs`,
 in particular a callable speed -> [(K 2x2, C 2x2) per bearing]. A bearing with pad degrees of
 freedom enters a synchronous response exactly through its frequency-reduced coefficients at
 omega = Omega: eliminating the pad DOFs p from [Z_jj Z_jp; Z_pj Z_pp] (Z = K + j omega C - omega^2 M)
 gives Z_red(omega) = Z_jj - Z_jp Z_pp^-1 Z_pj = K(omega) + j omega C(omega), so the linear-bearing model
 should supply its reduced K(Omega), C(Omega) through that callable, or the complex Z_red(Omega)
-directly through `unbalance_response(..., impedance=...)` (`reduced_impedance` forms it; the tests
+directly through `unbalance_response(..., impedance=...)` (`tpjb.linear.coefficients.reduced_impedance`
+forms it; the tests
 show this equals modelling the internal DOF explicitly, on rigid ground). The pad DOFs kept in the
 state instead -- needed for eigenvalues, and exact also on moving housings, where the pad inertia
 acts on absolute accelerations -- are `tpjb.linear.padded_system` (`unbalance_response_pad_dofs`,
@@ -59,7 +60,7 @@ def unbalance_at(machine: Machine, where, amount: float, phase: float = 0.0) -> 
         where = machine.stations[where]
     if not 0 <= int(where) < machine.rotor.n_stations:
         raise InputError("unbalance station", where, f"0 <= station < {machine.rotor.n_stations}")
-    return Unbalance(station=int(where), amount=amount, phase=phase)
+    return Unbalance(station=int(where), amount=float(amount), phase=float(phase))
 
 
 def _check_unbalances(machine: Machine, unbalances) -> tuple[Unbalance, ...]:
@@ -200,18 +201,6 @@ class UnbalanceResponse:
         return out
 
 
-def reduced_impedance(Z: np.ndarray, n_journal: int = 2) -> np.ndarray:
-    """Dynamic stiffness of a bearing with internal (pad) DOFs seen by the journal: the Schur
-    complement Z_jj - Z_jp Z_pp^-1 Z_pj of Z = K + j omega C - omega^2 M (complex, square), the
-    first `n_journal` rows/columns being the journal (x, y) relative to the housing."""
-    Z = np.asarray(Z, dtype=complex)
-    j = slice(0, n_journal)
-    p = slice(n_journal, Z.shape[0])
-    if Z.shape[0] == n_journal:
-        return Z.copy()
-    return Z[j, j] - Z[j, p] @ np.linalg.solve(Z[p, p], Z[p, j])
-
-
 def unbalance_response(machine: Machine, unbalances, speeds, coefficients=None, method: str = "direct",
                        rotor_damping=None, supports: bool = True,
                        system: LinearSystem | None = None, impedance=None) -> UnbalanceResponse:
@@ -222,7 +211,7 @@ def unbalance_response(machine: Machine, unbalances, speeds, coefficients=None, 
     "direct" (same equations, one complex solve per speed); rotor_damping: modal damping ratio of
     the free-free rotor modes (default the rotor's); supports=False ties the bearings to ground.
     impedance: optional callable speed -> [Z_b] complex 2x2 bearing dynamic stiffness at
-    omega = Omega (e.g. `reduced_impedance` of a pad-DOF model); replaces K_b + j Omega C_b, "direct"
+    omega = Omega (e.g. `coefficients.reduced_impedance` of a pad-DOF model); replaces K_b + j Omega C_b, "direct"
     method only; the bearing load is then Z_b R_b.
     """
     if method not in ("control", "direct"):

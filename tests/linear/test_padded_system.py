@@ -59,7 +59,7 @@ class Fixed:
 
     def impedance(self, speed, s=None):
         s = 1j * speed if s is None else s
-        return [ps.laplace_impedance(b, s) for b in self.blocks]
+        return [b.reduced_impedance(s) for b in self.blocks]
 
 
 SPEEDS = np.array([150.0, 400.0, 900.0])

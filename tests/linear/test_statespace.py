@@ -138,7 +138,7 @@ def test_reduced_impedance_equals_explicit_internal_dof():
     route for a pad-DOF bearing model."""
     import dataclasses
 
-    from tpjb.linear.statespace import reduced_impedance
+    from tpjb.linear.coefficients import reduced_impedance
     k1, c1, mh, kh, ch = 8e7, 2e4, 60.0, 4e8, 2e3
     rotor = Rotor("r", tuple(ShaftElement(0.05, 0.08) for _ in range(16)), disks=(Disk(14, 40.0, 0.6, 1.0),),
                   modal_damping=0.01)

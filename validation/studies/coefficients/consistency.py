@@ -30,7 +30,7 @@ def _impedance_error(full, ratio):
     speed = full.equilibrium.speed
     omega = max(ratio * speed, 1e-6 * speed)
     Z = full.impedance(omega)
-    act = full._active()
+    act = co.coupled_dofs(full.K, full.C)
     Z = Z[np.ix_(act, act)]
     worst = 0.0
     for qj in (np.array([1.0, 0.0]), np.array([0.0, 1.0])):

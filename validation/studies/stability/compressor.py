@@ -114,6 +114,7 @@ import time
 import numpy as np
 
 from tpjb.validation.plots import compressor_stability as plots_compressor_stability
+from tpjb.linear.padded_system import BearingModels
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.what_if import cavitation_change, with_bearings
 
@@ -208,20 +209,19 @@ def sensitivity_variants():
     ]
 
 
-class SeededModels:
-    """Bearing linearisations of `machine` at one speed, each equilibrium started from the
-    matching bearing's equilibrium of `seed` (a BearingModels of a neighbouring input set).
+class SeededModels(BearingModels):
+    """Bearing linearisations of `machine`, each equilibrium started from the matching bearing's
+    equilibrium of `seeds` (BearingModels of neighbouring input sets, tried in order, per bearing).
 
     Needed for the suction (p_cav < 0) variant: the equilibrium solver's load continuation from the
     centred journal finds no equilibrium for the zero-preload coupling end with suction, and from
     the p_cav = 0 equilibrium reached by speed continuation (3000 -> 4500 -> 6300 rpm) neither, but
     it converges from the p_cav = 0 equilibrium solved directly at 6300 rpm (a robustness limit of
-    `tpjb.linear.equilibrium`, reported). seeds: BearingModels tried in order, per bearing. Same
-    interface as BearingModels for one speed."""
+    `tpjb.linear.equilibrium`, reported). Only `points` differs from BearingModels."""
 
     def __init__(self, machine, seeds):
-        self.machine, self.seeds, self.loads = machine, tuple(seeds), seeds[0].loads
-        self._pts, self._dofs = {}, {}
+        super().__init__(machine, loads=seeds[0].loads, rel_step=seeds[0].rel_step)
+        self.seeds = tuple(seeds)
 
     def _point(self, b, sup, speed):
         """Bearing b's point, from the first seed whose equilibrium leads to a converged solve."""
@@ -239,29 +239,11 @@ class SeededModels:
         raise err
 
     def points(self, speed):
-        if speed not in self._pts:
-            self._pts[speed] = tuple(None if sup.bearing is None else self._point(b, sup, speed)
-                                     for b, sup in enumerate(self.machine.bearings))
-        return self._pts[speed]
-
-    def dofs(self, speed):
-        from tpjb.linear.padded_system import bearing_dofs, constant_dofs
-
-        if speed not in self._dofs:
-            self._dofs[speed] = tuple(
-                constant_dofs(sup.name, np.diag(sup.stiffness), np.diag(sup.damping)) if p is None
-                else bearing_dofs(sup.name, p.full, sup.bearing)
-                for sup, p in zip(self.machine.bearings, self.points(speed)))
-        return self._dofs[speed]
-
-    def reduced(self, speed, omega):
-        from tpjb.linear.padded_system import laplace_impedance
-
-        return [(z.real.copy(), z.imag / omega)
-                for z in (laplace_impedance(b, 1j * omega) for b in self.dofs(speed))]
-
-    def synchronous(self, speed):
-        return self.reduced(speed, speed)
+        key = float(speed)
+        if key not in self._points:
+            self._points[key] = tuple(None if sup.bearing is None else self._point(b, sup, speed)
+                                      for b, sup in enumerate(self.machine.bearings))
+        return self._points[key]
 
 
 def _apply(machine, change):
@@ -300,8 +282,7 @@ def modes_at(machine, speed: float, models=None, rotor_damping=None, supports: b
              synchronous: str | None = None, system=None) -> Modes:
     """Padded-system rotor modes at `speed` [rad/s]; synchronous: a bearing name whose pad DOFs
     are replaced by its synchronously reduced 2x2 (K, C)."""
-    from tpjb.linear.padded_system import (BearingModels, assemble, constant_dofs, padded_modes,
-                                           turning_sense)
+    from tpjb.linear.padded_system import assemble, constant_dofs, padded_modes, turning_sense
     from tpjb.linear.rotordynamics import build_system
 
     models = BearingModels(machine) if models is None else models
@@ -541,7 +522,6 @@ def mechanism_rows(models, machine, speed: float, omega: float) -> list[dict]:
 
 # ---- the study ------------------------------------------------------------------------------------
 def _campbell_rows(name, machine, speeds_rpm):
-    from tpjb.linear.padded_system import BearingModels
     from tpjb.linear.rotordynamics import build_system
 
     models = BearingModels(machine)
@@ -600,14 +580,10 @@ def run(quick: bool = False) -> StudyResult:
         mach = _apply(orig, change)
         models = base_models if change is None else None
         if "coupling_load" in opts:
-            from tpjb.linear.padded_system import BearingModels
-
             loads = base_models.loads.copy()
             loads[[s.name for s in mach.bearings].index("coupling_end")] *= opts["coupling_load"]
             models = BearingModels(mach, loads=loads)
         if opts.get("seeded"):
-            from tpjb.linear.padded_system import BearingModels
-
             models = SeededModels(mach, (base_models, BearingModels(orig)))
         tv = time.perf_counter()
         try:
