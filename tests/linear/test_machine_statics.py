@@ -9,8 +9,9 @@ from tpjb.linear.machine_statics import jacobian_modes, position_rows, solve_mac
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
-from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_linear_start,
-                                                   machine_system, unbalance_at, machine_case)
+from tpjb.linear.statespace import unbalance_at
+from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
+                                                   machine_linear_start, machine_system)
 
 RPM = math.pi / 30.0
 
@@ -79,7 +80,7 @@ def test_unstable_equilibrium_is_found_and_unstable():
 
 def test_statics_refuse_a_system_with_unbalance():
     c = machine_case("compressor_alternate")
-    ms = machine_system("compressor_alternate", 6300 * RPM, (unbalance_at(c, 1e-3),))
+    ms = machine_system("compressor_alternate", 6300 * RPM, (unbalance_at(c.machine, "impeller", 1e-3),))
     with pytest.raises(InputError, match="unbalances"):
         solve_machine_statics(ms, np.zeros(ms.layout.size))
 
@@ -96,7 +97,7 @@ def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic()
 
     w = 6300 * RPM
     c = machine_case("compressor_alternate")
-    u = unbalance_at(c, 0.7 * 0.0254 * 0.028349523125)       # 0.7 oz in
+    u = unbalance_at(c.machine, "impeller", 0.7 * 0.0254 * 0.028349523125)       # 0.7 oz in
     ms = machine_system("compressor_alternate", w, (u,), cutoff_factor=80.0)
     bal = machine_system("compressor_alternate", w, (), cutoff_factor=80.0)
     eq = solve_machine_statics(bal, machine_linear_start(bal, w))

@@ -23,6 +23,7 @@ import math
 import numpy as np
 
 from tpjb.linear.machine_statics import solve_machine_statics
+from tpjb.linear.statespace import unbalance_at
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.validation.pipeline.what_if import cavitation_change, with_bearings
@@ -51,18 +52,6 @@ def machine_case(case: str, cavitation_pressure: float | None = None):
         return c
     change = cavitation_change(float(cavitation_pressure))
     return dataclasses.replace(c, machine=with_bearings(c.machine, change))
-
-
-def unbalance_at(case_obj, amount: float, station: str | int = "impeller", phase: float = 0.0):
-    """A rotor.Unbalance of `amount` [kg m] at a named (or numbered) station of the case."""
-    from tpjb.nonlinear.rotor import Unbalance
-
-    stations = case_obj.machine.stations
-    if isinstance(station, str):
-        if station not in stations:
-            raise InputError("unbalance station", station, f"one of {sorted(stations)}")
-        station = stations[station]
-    return Unbalance(int(station), float(amount), float(phase))
 
 
 def machine_system(case: str, speed, unbalances=(), cells: int | None = None,
@@ -225,7 +214,7 @@ def startup_run(case: str, unbalance: float, start: float, end: float, rate: flo
     with `resume`, an existing one is continued; cavitation_pressure: see `machine_case`; modes
     kept up to cutoff_factor x the top speed. Returns a MachineResult."""
     c = machine_case(case)
-    unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
+    unb = (unbalance_at(c.machine, station, unbalance),) if unbalance > 0 else ()
     y0, info = machine_equilibrium(case, start, cells, top_speed=max(start, end),
                                    max_time=settle_time, cutoff_factor=cutoff_factor,
                                    cavitation_pressure=cavitation_pressure)
@@ -254,7 +243,7 @@ def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
     if start not in ("synchronous", "rest"):
         raise InputError("start", start, "'synchronous' or 'rest'")
     c = machine_case(case)
-    unb = (unbalance_at(c, unbalance, station),) if unbalance > 0 else ()
+    unb = (unbalance_at(c.machine, station, unbalance),) if unbalance > 0 else ()
     y0, info = machine_equilibrium(case, speed, cells, cutoff_factor=cutoff_factor,
                                    max_time=settle_time, cavitation_pressure=cavitation_pressure)
     ms = machine_system(case, speed, unb, cells, cutoff_factor, cavitation_pressure)

@@ -164,8 +164,9 @@ def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125
     from tpjb.linear.coefficients import bearing_coefficients
     from tpjb.linear.statespace import unbalance_response
     from tpjb.nonlinear.machine_system import MP_PAD_G
+    from tpjb.linear.statespace import unbalance_at
     from tpjb.validation.pipeline.machine_runs import (machine_case, machine_equilibrium,
-                                                       machine_system, steady_run, unbalance_at)
+                                                       machine_system, steady_run)
 
     p_cav = cavitation_pressure
     y0, _ = machine_equilibrium(case, speed, cutoff_factor=cutoff_factor, cavitation_pressure=p_cav)
@@ -178,7 +179,7 @@ def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125
     g_pad = float(quiet.mp[MP_PAD_G])             # the pads' own weight, as in the transient
     points = [bearing_coefficients(sup.bearing, speed, w, pad_gravity=g_pad)
               for sup, w in zip(mach.bearings, loads)]
-    unb = unbalance_at(mc, amount)
+    unb = unbalance_at(mach, "impeller", amount)
     lin = unbalance_response(mach, [unb], [speed],
                              impedance=lambda w: [p.full.reduced_impedance(w) for p in points])
     revs = max(20, int(run_time * speed / (2 * math.pi)))

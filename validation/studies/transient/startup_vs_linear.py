@@ -44,7 +44,8 @@ import numpy as np
 from tpjb.nonlinear.results import speed_response
 from tpjb.validation.plots.startup_linear import startup_linear_figures
 from tpjb.validation.registry import StudyResult, check, study
-from tpjb.validation.pipeline.machine_runs import machine_case, startup_run, unbalance_at
+from tpjb.linear.statespace import unbalance_at
+from tpjb.validation.pipeline.machine_runs import machine_case, startup_run
 
 RPM = math.pi / 30.0
 OZ_IN = 0.0254 * 0.028349523125
@@ -69,7 +70,7 @@ def linear_response(speeds: np.ndarray) -> np.ndarray:
     from tpjb.linear.padded_system import unbalance_response_pad_dofs
 
     c = machine_case(CASE)
-    res = unbalance_response_pad_dofs(c.machine, [unbalance_at(c, UNBALANCE)], speeds)
+    res = unbalance_response_pad_dofs(c.machine, [unbalance_at(c.machine, "impeller", UNBALANCE)], speeds)
     return np.max(np.abs(res.relative), axis=2)
 
 
