@@ -106,7 +106,7 @@ def make_backend(bearing: Bearing, film_backend=None):
     return film_backend
 
 
-class BearingSystem:
+class BearingForceModel:
     """The free DOFs of a bearing, their generalised forces and finite-difference derivatives.
 
     Attributes: bearing; backend (film); dof_names (list of str, e.g. ["x", "y", "xi_0", "delta_0",

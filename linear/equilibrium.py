@@ -14,7 +14,7 @@ f the pivot law (Hertz K a^{3/2} for a > 0, exactly 0 when separated). Rigid piv
 (pivot load = F_r,k, bilateral), fixed pads lock xi and delta, a plain bearing has only (x, y).
 
 Newton's method on the full set: J = dR/dq = -K(q) with K the central-difference stiffness of the
-same film backend plus the analytic pivot stiffness (`BearingSystem.derivative_matrices`, journal
+same film backend plus the analytic pivot stiffness (`BearingForceModel.derivative_matrices`, journal
 and pad columns at 2 x 4 film evaluations per Jacobian). Steps are capped at `max_step` natural
 scales (C_b for lengths, C_b/(R+t) for tilts) and globalised by backtracking on the scaled residual
 norm; a trial position where a film touches (h <= 0) counts as a failed trial.
@@ -43,7 +43,7 @@ Newton's quadratic convergence only for DOFs a million times softer than the sti
 
 Unloaded pads (p_cav = 0). A film that cannot pull has F_r >= 0, so an equilibrium pad is either
 loaded (F_r = f(xi) > 0, M = 0) or carries nothing, and a pad carries nothing only where its film
-has no converging wedge at all (`BearingSystem.dry_tilt`). Every pressureless (xi, delta) with
+has no converging wedge at all (`BearingForceModel.dry_tilt`). Every pressureless (xi, delta) with
 xi <= 0 is then an equilibrium of that pad -- its position is indeterminate -- and the end of its
 loaded branch (as its load -> 0) is, for a centrally pivoted pad, the pad concentric with the
 journal: a parallel film, on the edge of cavitation in every cell at once, where the film forces
@@ -87,7 +87,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.nonlinear.errors import InputError, SimulationError
@@ -104,7 +104,7 @@ class EquilibriumResult:
     """Static equilibrium of one bearing (SI, bearing frame of `tpjb.nonlinear.bearing`).
 
     bearing: name; speed Omega [rad/s]; load: W applied to the journal (2,) [N]; q: DOF vector
-    (n_dof,) of `BearingSystem` (dof_names); journal: (x, y) [m]; xi, delta: pad translation [m]
+    (n_dof,) of `BearingForceModel` (dof_names); journal: (x, y) [m]; xi, delta: pad translation [m]
     (= pivot approach) and tilt [rad] (n_pads,); film_load: F_r,k radial film force (outward on
     the pad) [N]; pivot_load: compressive pivot load [N] (the film load for rigid pivots);
     pivot_stiffness: df/da at the static load [N/m] (inf for rigid pivots); lifted: pads separated
@@ -212,7 +212,7 @@ def sommerfeld_number(bearing: Bearing, speed: float, load: float) -> float:
 class _Solver:
     """Newton iterations on R(q) = Q(q) + W over a subset of the DOFs."""
 
-    def __init__(self, system: BearingSystem, speed: float, tol: float, max_iter: int,
+    def __init__(self, system: BearingForceModel, speed: float, tol: float, max_iter: int,
                  max_step: float, jac_step: float):
         self.s = system
         self.speed = speed
@@ -336,7 +336,7 @@ class _Solver:
         return q, worst <= self.tol, worst
 
 
-def _seat_pads(sysm: BearingSystem, speed: float, q: np.ndarray, out=None) -> np.ndarray:
+def _seat_pads(sysm: BearingForceModel, speed: float, q: np.ndarray, out=None) -> np.ndarray:
     """Pad translations xi_k = f^-1(F_r,k): the approach each pivot takes under its pad's current
     film load (Hertz: (F_r/K)^(2/3); flexure: F_r/k); pads with F_r <= 0 keep xi. Newton on
     F_r(xi) - f(xi), a decreasing concave function for a Hertz pivot, then converges monotonically
@@ -361,9 +361,9 @@ PARK_MARGIN = 0.1      # tilt margin inside the pressureless range, in units of 
 EDGE_PROBE = 1e-3      # tilt probe just outside it (stability of the dry edge), same units
 
 
-def _park(sysm: BearingSystem, speed: float, q: np.ndarray, pads) -> tuple[np.ndarray, np.ndarray]:
+def _park(sysm: BearingForceModel, speed: float, q: np.ndarray, pads) -> tuple[np.ndarray, np.ndarray]:
     """Seat the pads `pads` (indices) on their pivots (xi = 0) with a tilt PARK_MARGIN inside their
-    pressureless range (`BearingSystem.dry_tilt`). Returns (q, parked bool[n_pads]): a pad counts
+    pressureless range (`BearingForceModel.dry_tilt`). Returns (q, parked bool[n_pads]): a pad counts
     as parked only if its film is then exactly pressureless (F_r = M = F_x = F_y = 0)."""
     q = q.copy()
     s = float(sysm.bearing.rotation)
@@ -380,7 +380,7 @@ def _park(sysm: BearingSystem, speed: float, q: np.ndarray, pads) -> tuple[np.nd
     return q, parked
 
 
-def _unloaded(sysm: BearingSystem, speed: float, q: np.ndarray, w_s: float, tol: float,
+def _unloaded(sysm: BearingForceModel, speed: float, q: np.ndarray, w_s: float, tol: float,
               exclude: np.ndarray, any_load: bool = False) -> np.ndarray:
     """Pads of a converged q that carry (almost) nothing and have no loaded equilibrium on their pivot.
 
@@ -417,7 +417,7 @@ def _unloaded(sysm: BearingSystem, speed: float, q: np.ndarray, w_s: float, tol:
     return res
 
 
-def _free_mask(sysm: BearingSystem, parked: np.ndarray) -> np.ndarray:
+def _free_mask(sysm: BearingForceModel, parked: np.ndarray) -> np.ndarray:
     """DOF mask of everything but the parked pads' DOFs."""
     free = np.ones(sysm.n_dof, dtype=bool)
     for k in np.flatnonzero(parked):
@@ -427,7 +427,7 @@ def _free_mask(sysm: BearingSystem, parked: np.ndarray) -> np.ndarray:
     return free
 
 
-def _start_pads(sysm: BearingSystem, speed: float, q: np.ndarray, step: float = 0.05,
+def _start_pads(sysm: BearingForceModel, speed: float, q: np.ndarray, step: float = 0.05,
                 max_steps: int = 60, refine: int = 30, pads: np.ndarray | None = None) -> np.ndarray:
     """Pads near their *stable* loaded equilibrium at fixed journal (the start of Newton).
 
@@ -560,7 +560,7 @@ CAVITATION_STEPS = (0.0, 0.25, 0.5, 0.75)     # fractions of p_cav for the sucti
 
 
 def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,
-                      system: BearingSystem | None = None, tol: float = 1e-9,
+                      system: BearingForceModel | None = None, tol: float = 1e-9,
                       min_film_floor: float | None = None, max_iter: int = 40,
                       max_step: float = 0.3, jac_step: float = 1e-5,
                       start: np.ndarray | None = None,
@@ -568,7 +568,7 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
     """Static equilibrium of `bearing` at `speed` [rad/s, > 0] under `load` (W_x, W_y) [N] on the journal.
 
     film_backend: a backend of `tpjb.linear.bearing_model` (default: the compiled 1-D film), or
-    system: a prepared BearingSystem (reused between calls, e.g. in speed sweeps). tol: scaled
+    system: a prepared BearingForceModel (reused between calls, e.g. in speed sweeps). tol: scaled
     residual bound (module docstring). min_film_floor [m]: default 0.01 C_b. max_step: Newton step
     cap in natural scales; jac_step: relative central-difference step of the Jacobian. start: a DOF
     vector to start from (e.g. the previous speed's q). pad_gravity [m/s^2]: include each pad's
@@ -600,7 +600,7 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
 
 
 def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,
-                       system: BearingSystem | None = None, tol: float = 1e-9,
+                       system: BearingForceModel | None = None, tol: float = 1e-9,
                        min_film_floor: float | None = None, max_iter: int = 40,
                        max_step: float = 0.3, jac_step: float = 1e-5,
                        start: np.ndarray | None = None,
@@ -614,9 +614,9 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
     w = _as_load(load)
     if not (0 < tol < 1e-3):
         raise InputError("tol", tol, "0 < tol < 1e-3")
-    sysm = system if system is not None else BearingSystem(bearing, film_backend, pad_gravity)
+    sysm = system if system is not None else BearingForceModel(bearing, film_backend, pad_gravity)
     if sysm.bearing is not bearing:
-        raise InputError("system", system, "a BearingSystem of the same bearing")
+        raise InputError("system", system, "a BearingForceModel of the same bearing")
     floor = 0.01 * bearing.set_clearance if min_film_floor is None else float(min_film_floor)
     w_abs = float(math.hypot(*w))
     w_ref = reference_load(bearing, speed)

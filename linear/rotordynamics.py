@@ -10,7 +10,7 @@ counter-clockwise about +z), C_r the rotor's modal damping (`modal_damping_matri
 (housing, casing) matrices C_s, K_s and bearings C_b, K_b = sum_b D_b^T (C_b, K_b) D_b
 (`tpjb.nonlinear.supports`).
 
-Bearing coefficients are given as in `tpjb.nonlinear.supports.bearing_coefficients`: None (the
+Bearing coefficients are given as in `tpjb.nonlinear.supports.coefficient_pairs`: None (the
 constant values of the case), one (K, C) per bearing, a dict by bearing name, or a callable
 speed [rad/s] -> list of (K 2x2, C 2x2) per bearing (the hook for the linear bearing model: its
 synchronously reduced K(omega), C(omega) evaluated at omega = Omega).
@@ -42,7 +42,7 @@ from scipy.linalg import eig, eigh
 
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import Machine, assemble, expand_planar, modal_damping_matrix
-from tpjb.nonlinear.supports import (SupportLayout, assemble_supports, bearing_coefficients,
+from tpjb.nonlinear.supports import (SupportLayout, assemble_supports, coefficient_pairs,
                                      bearing_matrices)
 
 
@@ -68,7 +68,7 @@ class LinearSystem:
         return self.M, self.C + cb + speed * self.G, self.K + kb
 
     def pairs(self, speed: float, coefficients=None) -> list:
-        return bearing_coefficients(self.machine, speed, coefficients)
+        return coefficient_pairs(self.machine, speed, coefficients)
 
 
 def without_supports(machine: Machine) -> Machine:
@@ -107,7 +107,7 @@ def _stiffness_pairs(machine: Machine, bearing_stiffness) -> list:
     both directions, a sequence per bearing (scalar, (kxx, kyy) or 2x2), or a dict by name."""
     names = [b.name for b in machine.bearings]
     if bearing_stiffness is None:
-        return [(k, np.zeros((2, 2))) for k, _ in bearing_coefficients(machine, 0.0, None)]
+        return [(k, np.zeros((2, 2))) for k, _ in coefficient_pairs(machine, 0.0, None)]
     if np.ndim(bearing_stiffness) == 0 and not isinstance(bearing_stiffness, dict):
         spec = [bearing_stiffness] * len(names)
     elif isinstance(bearing_stiffness, dict):
@@ -126,7 +126,7 @@ def _stiffness_pairs(machine: Machine, bearing_stiffness) -> list:
                 raise InputError(f"bearing {n!r} stiffness", k, ">= 0 N/m")
             k = (float(k), float(k))
         out.append((k, (0.0, 0.0)))
-    return bearing_coefficients(machine, 0.0, out)
+    return coefficient_pairs(machine, 0.0, out)
 
 
 @dataclass(frozen=True)

@@ -169,7 +169,7 @@ def _as_2x2(value, name: str) -> np.ndarray:
     return a
 
 
-def bearing_coefficients(machine: Machine, speed: float, coefficients=None) -> list:
+def coefficient_pairs(machine: Machine, speed: float, coefficients=None) -> list:
     """Bearing (K_b, C_b) 2x2 pairs [N/m, N s/m] for every bearing of `machine` at `speed` [rad/s].
 
     coefficients:

@@ -9,7 +9,7 @@ import pytest
 
 from tpjb.linear import coefficients as co
 from tpjb.linear import equilibrium as eqm
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.nonlinear.bearing import Pivot
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import cases
@@ -29,7 +29,7 @@ def test_flat_over_perturbation_steps(point):
     # Central differences: truncation ~ step^2, roundoff ~ eps / step. Over steps 1e-6 ... 1e-3 of
     # the clearance every reduced coefficient agrees with the 1e-4 value to 1e-3 of the largest
     # coefficient of its kind (measured: < 2e-6 for K, C), i.e. the result is flat.
-    sysm = BearingSystem(B)
+    sysm = BearingForceModel(B)
     ref = point.reduced
     for step in (1e-6, 1e-5, 1e-3):
         r = co.full_coefficients(point.equilibrium, sysm, rel_step=step).reduce()
@@ -79,7 +79,7 @@ def test_signs_and_symmetry(point):
     np.testing.assert_allclose(C, C.T, atol=1e-6 * np.max(np.abs(C)))
     # Pivot stiffness from the Hertz law at the static pivot load sits on the xi diagonal.
     eq = point.equilibrium
-    film_only, _ = BearingSystem(B).derivative_matrices(SPEED, eq.q, film_only=True)
+    film_only, _ = BearingForceModel(B).derivative_matrices(SPEED, eq.q, film_only=True)
     i = eq.dof_names.index("xi_0")
     assert math.isclose(point.full.K[i, i] - film_only[i, i], eq.pivot_stiffness[0], rel_tol=1e-12)
 
@@ -117,7 +117,7 @@ def test_steps_stay_on_the_cavitation_piece():
         leading_taper=dataclasses.replace(B.leading_taper, arc=0.0, depth=0.0),
         trailing_taper=dataclasses.replace(B.trailing_taper, arc=0.0, depth=0.0))
     eq = eqm.solve_equilibrium(b, 100.0, (12223.076315752603, 23.873226285589038))
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     sc = sysm.scale[None, :]                     # compare in force per natural DOF scale
     plain = [sysm.derivative_matrices(100.0, eq.q, rel_step=h, min_shrink=1.0) for h in (1e-3, 1e-4)]
     big = np.max(np.abs(plain[1][0] * sc))

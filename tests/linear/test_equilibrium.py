@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from tpjb.linear import equilibrium as eqm
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.errors import InputError
@@ -30,7 +30,7 @@ def test_table1_residuals_hold():
     # The requirement: load residual <= 1e-9 of the load.
     assert r.load_residual <= 1e-9 * np.linalg.norm(W)
     # Independent re-evaluation of the film at the solution: pad moments and pivot balance.
-    sysm = BearingSystem(B)
+    sysm = BearingForceModel(B)
     out, status = sysm.film(SPEED, r.q)
     assert status == film.STATUS_OK
     K = hertz_coefficient(B.pivot)
@@ -111,7 +111,7 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     assert r.continuation_steps > len(eqm.CAVITATION_STEPS)
     wn = np.linalg.norm(w)
     assert r.load_residual <= 1e-9 * wn
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     out, status = sysm.film(speed, r.q)
     assert status == film.STATUS_OK
     f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
@@ -157,11 +157,11 @@ def test_unloaded_pad_is_parked_on_its_pivot():
     b = _three_pads(0.15625, "LBP", -1)
     r = eqm.solve_equilibrium(b, 100.0, (4074.3665431525205, 0.0))
     assert r.load_residual <= 1e-9 * 4074.3665431525205
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     out, _ = sysm.film(100.0, r.q)
     assert np.all(out[2, :film.OUT_HMIN] == 0.0)          # exactly pressureless
     assert r.xi[2] == 0.0 and r.pivot_load[2] == 0.0 and not r.lifted[2]
-    # Inside its pressureless range (the geometric bound of BearingSystem.dry_tilt) ...
+    # Inside its pressureless range (the geometric bound of BearingForceModel.dry_tilt) ...
     assert b.rotation * (r.delta[2] - sysm.dry_tilt(r.q, 2)) < 0
     # ... and, independently of the solver, no loaded tilt exists on the pivot (xi = 0): over
     # tilts up to 3 C_b/(R+t) into the wedge the film moment never changes sign while loaded.

@@ -9,7 +9,7 @@ from scipy.linalg import eigh
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import (BearingSupport, Casing, CasingSupport, Housing, Machine, Rotor,
                                   ShaftElement)
-from tpjb.nonlinear.supports import (assemble_supports, bearing_coefficients, bearing_matrices,
+from tpjb.nonlinear.supports import (assemble_supports, coefficient_pairs, bearing_matrices,
                                      casing_point, layout)
 
 
@@ -60,7 +60,7 @@ def test_flexible_housing_tie_and_bearing_connection_forces():
     s = assemble_supports(m)
     lay = s.layout
     hi = lay.housing_index[1]
-    K, C = bearing_matrices(lay, bearing_coefficients(m, 0.0))
+    K, C = bearing_matrices(lay, coefficient_pairs(m, 0.0))
     # unit relative journal displacement in x at the right bearing: force -k on the journal, +k on the housing
     q = np.zeros(lay.n_dof)
     q[4 * 9] = 1.0
@@ -77,20 +77,20 @@ def test_flexible_housing_tie_and_bearing_connection_forces():
 def test_bearing_coefficient_forms():
     m = machine()
     K0 = np.diag([1e7, 2e7])
-    const = bearing_coefficients(m, 100.0)
+    const = coefficient_pairs(m, 100.0)
     np.testing.assert_allclose(const[0][0], K0)
     cross = [(np.array([[1e7, 3e6], [-3e6, 2e7]]), (1.0, 2.0))] * 2
-    assert bearing_coefficients(m, 0.0, cross)[1][0][0, 1] == 3e6
-    f = bearing_coefficients(m, 50.0, lambda w: [((w, w), (0, 0))] * 2)
+    assert coefficient_pairs(m, 0.0, cross)[1][0][0, 1] == 3e6
+    f = coefficient_pairs(m, 50.0, lambda w: [((w, w), (0, 0))] * 2)
     np.testing.assert_allclose(f[0][0], 50.0 * np.eye(2))
-    d = bearing_coefficients(m, 7.0, {"left": ((1, 1), (0, 0)), "right": lambda w: ((w, 2 * w), (0, 0))})
+    d = coefficient_pairs(m, 7.0, {"left": ((1, 1), (0, 0)), "right": lambda w: ((w, 2 * w), (0, 0))})
     np.testing.assert_allclose(d[1][0], np.diag([7.0, 14.0]))
     with pytest.raises(InputError, match="coefficients"):
-        bearing_coefficients(m, 0.0, [((1, 1), (0, 0))])
+        coefficient_pairs(m, 0.0, [((1, 1), (0, 0))])
     with pytest.raises(InputError, match="2x2"):
-        bearing_coefficients(m, 0.0, [((1, 1, 1), (0, 0))] * 2)
+        coefficient_pairs(m, 0.0, [((1, 1, 1), (0, 0))] * 2)
     with pytest.raises(InputError, match="coefficients"):
-        bearing_coefficients(m, 0.0, {"left": ((1, 1), (0, 0))})
+        coefficient_pairs(m, 0.0, {"left": ((1, 1), (0, 0))})
 
 
 def test_massless_flexible_housing_is_rejected():
@@ -101,7 +101,7 @@ def test_massless_flexible_housing_is_rejected():
 def test_missing_constant_stiffness_is_reported():
     m = machine(nb_stiffness=None)
     with pytest.raises(InputError, match="stiffness"):
-        bearing_coefficients(m, 0.0)
+        coefficient_pairs(m, 0.0)
     assert math.isfinite(layout(m).n_dof)
 
 

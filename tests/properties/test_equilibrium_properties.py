@@ -9,7 +9,7 @@ from hypothesis import example, given, settings, strategies as st
 
 from tpjb.linear import coefficients as co
 from tpjb.linear import equilibrium as eqm
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 
 
@@ -71,14 +71,14 @@ def _check(case):
         # balance about the pivot: F_t = 0), the load is along that pad's pivot line (to 1e-8 rad: the
         # residuals are 1e-9 of the load).
         k = err.partial["pad"]
-        out, _ = BearingSystem(b).film(speed, err.partial["q"])
+        out, _ = BearingForceModel(b).film(speed, err.partial["q"])
         assert np.count_nonzero(np.any(out[:, :3] != 0.0, axis=1)) == 1 and np.any(out[k, :3])
         phi = b.pivot_angles_rad[k]
         assert abs(load[0] * math.sin(phi) - load[1] * math.cos(phi)) <= 1e-8 * w
         return
     assert p.equilibrium.load_residual <= 1e-9 * w
     assert np.all(np.isfinite(p.full.K)) and np.all(np.isfinite(p.full.C))
-    r2 = co.full_coefficients(p.equilibrium, BearingSystem(b), rel_step=1e-5).reduce()
+    r2 = co.full_coefficients(p.equilibrium, BearingForceModel(b), rel_step=1e-5).reduce()
     # Step independence: 1e-4 vs 1e-5 agree to 1e-3 of the largest coefficient of each kind
     # (truncation ~ step^2, roundoff ~ 1e-16 / step; the cavitation kinks of the LCP film are
     # not straddled: the steps are reduced per pad below the distance to an active-set change,

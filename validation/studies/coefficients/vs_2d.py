@@ -1,6 +1,6 @@
 """Study `coeff-vs-2d`: Table-1 synchronous coefficients from the 1-D film vs the 2-D reference film.
 
-The same equilibrium and perturbation code (`tpjb.linear.bearing_model.BearingSystem`) runs once
+The same equilibrium and perturbation code (`tpjb.linear.bearing_model.BearingForceModel`) runs once
 with the compiled 1-D parabolic-profile film and once with the 2-D finite-volume Reynolds solver
 (`Reynolds2DFilm`, a sparse LCP solve per pad and evaluation). Quick: 2-D grid 30 x 10 cells per
 pad; full: 120 x 24.
@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 
 from tpjb.linear import coefficients as co
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.reference.reynolds2d_film import Reynolds2DFilm
 from tpjb.reference import cases
 from tpjb.validation.registry import StudyResult, check, study
@@ -42,7 +42,7 @@ def run(quick: bool = False) -> StudyResult:
     grid = (30, 10) if quick else (120, 24)
     p1 = co.bearing_coefficients(b, speed, load)
     p2 = co.bearing_coefficients(b, speed, load,
-                                 system=BearingSystem(b, Reynolds2DFilm(b, *grid)))
+                                 system=BearingForceModel(b, Reynolds2DFilm(b, *grid)))
     k1, k2, c1, c2 = p1.reduced.K, p2.reduced.K, p1.reduced.C, p2.reduced.C
     d = np.array([0, 1])
     metrics = {

@@ -42,7 +42,7 @@ damping Re c and the circulatory, non-symmetric stiffness Im k). A bearing's ter
 per pad: pads are independent given the journal, so K_b = sum_k K_b,k with pad k's block on
 (x, y, xi_k, delta_k); the pad parts come from the full K, C, the per-pad journal-journal blocks
 from central differences of each pad's film forces F_x,k, F_y,k (same film, same step as
-`BearingSystem.derivative_matrices`); their sum must reproduce the bearing's journal block
+`BearingForceModel.derivative_matrices`); their sum must reproduce the bearing's journal block
 (reported: per_pad_block_residual).
 
 Judged checks (independent routes, tolerances):
@@ -301,10 +301,10 @@ def modes_at(machine, speed: float, models=None, rotor_damping=None, supports: b
 def _pad_journal_blocks(point, bearing, speed: float, rel_step: float = 1e-4):
     """Per-pad journal-journal stiffness and damping (n_pads, 2, 2) [N/m, N s/m]: -dF_k/d(x, y) and
     -dF_k/d(x', y') by central differences of each pad's film force at the equilibrium."""
-    from tpjb.linear.bearing_model import BearingSystem
+    from tpjb.linear.bearing_model import BearingForceModel
     from tpjb.nonlinear import film
 
-    sysm = BearingSystem(bearing)
+    sysm = BearingForceModel(bearing)
     q0 = point.equilibrium.q
     n = bearing.n_pads
     Kj, Cj = np.zeros((n, 2, 2)), np.zeros((n, 2, 2))
