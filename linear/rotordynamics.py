@@ -571,16 +571,24 @@ class StaticResult:
                 "journal_relative_m": self.journal_relative.tolist()}
 
 
-def static_loads(machine: Machine, bearing_stiffness=None, supports: bool = False) -> StaticResult:
-    """Gravity statics of rotor on bearing springs: (K + K_b) q = f_gravity, bearing load
-    L_b = K_b D_b q (so that sum_b L_b = total rotor weight vector (0, -m g)). With two bearings the
-    loads do not depend on the stiffness values (statically determinate); stiffness spec as in
-    `undamped_modes` (None: the case's constant stiffness). Only the rotor weight is applied
-    (housing and casing weight go straight to ground)."""
+def static_loads(machine: Machine, bearing_stiffness=None, supports: bool = False,
+                 point_loads: dict | None = None) -> StaticResult:
+    """Gravity statics of rotor on bearing springs: (K + K_b) q = f_gravity + f_point, bearing load
+    L_b = K_b D_b q (so that sum_b L_b = total rotor weight vector (0, -m g) plus the point loads).
+    With two bearings the loads do not depend on the stiffness values (statically determinate);
+    stiffness spec as in `undamped_modes` (None: the case's constant stiffness). Only the rotor
+    weight is applied (housing and casing weight go straight to ground). point_loads: optional
+    {station index: (f_x, f_y)} [N] extra forces on the rotor (e.g. (0, -W) for a weight W)."""
     sysm = build_system(machine, rotor_damping=0.0, supports=supports)
     pairs = _stiffness_pairs(sysm.machine, bearing_stiffness)
     kb, _ = bearing_matrices(sysm.layout, pairs)
-    q = np.linalg.solve(sysm.K + kb, sysm.gravity)
+    f = sysm.gravity.copy()
+    for station, (fx, fy) in (point_loads or {}).items():
+        if not 0 <= int(station) < machine.rotor.n_stations:
+            raise InputError("point load station", station, f"0 <= station < {machine.rotor.n_stations}")
+        f[4 * int(station)] += fx                 # rotor DOFs (x, y, theta_x, theta_y) per station
+        f[4 * int(station) + 1] += fy
+    q = np.linalg.solve(sysm.K + kb, f)
     rel = np.array([D @ q for D in sysm.layout.relative])
     loads = np.array([k @ r for (k, _), r in zip(pairs, rel)])
     return StaticResult(deflection=q, bearing_loads=loads, journal_relative=rel, bearings=sysm.layout.names)

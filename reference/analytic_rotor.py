@@ -32,6 +32,11 @@ All SI: lengths m, E and G Pa, rho kg/m^3, frequencies rad/s.
        |Z| = m_u e Omega^2 / sqrt((k - m Omega^2)^2 + (c Omega)^2),
        arg Z = -atan2(c Omega, k - m Omega^2)   (the lag of the response behind the unbalance),
    Ref.: Childs, "Turbomachinery Rotordynamics", Wiley 1993, ch. 1; Friswell et al. 2010, sec. 2.3.
+5. Rotor on two simple supports under its own weight (statically determinate, the lever rule):
+   with the weights W_k of the shaft elements (at their centres, W = rho g pi (D_o^2 - D_i^2) L / 4)
+   and of the disks (at their stations), W = sum W_k, the support at z_a carries
+       R_a = (sum_k W_k z_k - W z_b) / (z_a - z_b),   R_b = W - R_a   (upward reactions).
+   Ref.: any statics text, e.g. Gere & Goodno, "Mechanics of Materials", ch. 1.
 """
 
 from __future__ import annotations
@@ -41,6 +46,8 @@ import math
 import numpy as np
 from scipy.linalg import expm
 from scipy.optimize import brentq
+
+from tpjb.nonlinear.errors import InputError
 
 
 def _section(outer_diameter: float, inner_diameter: float = 0.0):
@@ -147,3 +154,25 @@ def jeffcott_response(speed, mass: float, stiffness: float, damping: float, unba
     W = np.asarray(speed, dtype=float)
     Z = unbalance * W**2 / (stiffness - mass * W**2 + 1j * damping * W)
     return np.abs(Z), np.angle(Z)
+
+
+def simple_support_loads(machine) -> dict:
+    """Loads [N] of a rotor's own weight on the two bearings of `machine` (a
+    `tpjb.nonlinear.rotor.Machine`) as simple supports, by the lever rule (item 5): {bearing name:
+    vertical component of the load on the bearing}, the sign convention of the static loads of
+    `tpjb.linear.rotordynamics.static_loads` and the case files (negative = downward)."""
+    r = machine.rotor
+    if len(machine.bearings) != 2:
+        raise InputError("machine.bearings", len(machine.bearings), "two supports (the lever rule)")
+    z = [float(v) for v in r.station_z]
+    w, wz = 0.0, 0.0
+    for i, e in enumerate(r.elements):
+        m = e.material.density * math.pi * (e.outer_diameter**2 - e.inner_diameter**2) / 4 * e.length
+        w += m * r.gravity
+        wz += m * r.gravity * 0.5 * (z[i] + z[i + 1])
+    for d in r.disks:
+        w += d.mass * r.gravity
+        wz += d.mass * r.gravity * z[d.station]
+    a, b = machine.bearings
+    ra = (wz - w * z[b.station]) / (z[a.station] - z[b.station])
+    return {a.name: -ra, b.name: -(w - ra)}

@@ -10,11 +10,11 @@ import tomllib
 from dataclasses import replace
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
+from tpjb.reference.analytic_rotor import simple_support_loads
 from tpjb.validation.calibration import compressor_fit as fc
 from tpjb.validation.registry import run_study
 
@@ -22,32 +22,14 @@ LB, LBF, IN = 0.45359237, 4.4482216152605, 0.0254
 G = 9.80665
 
 
-def lever_rule_loads(machine):
-    """Downward bearing loads [N] of a rotor on two simple supports from the weights of its elements
-    (at their centres) and disks: R_i = (sum W_k z_k - W z_c) / (z_i - z_c), R_c = W - R_i."""
-    r = machine.rotor
-    z = np.asarray(r.station_z)
-    w, wz = 0.0, 0.0
-    for i, e in enumerate(r.elements):
-        m = e.material.density * math.pi * (e.outer_diameter**2 - e.inner_diameter**2) / 4 * e.length
-        w += m * r.gravity
-        wz += m * r.gravity * 0.5 * (z[i] + z[i + 1])
-    for d in r.disks:
-        w += d.mass * r.gravity
-        wz += d.mass * r.gravity * z[d.station]
-    b = {s.name: z[s.station] for s in machine.bearings}
-    ri = (wz - w * b["coupling_end"]) / (b["impeller_end"] - b["coupling_end"])
-    return {"impeller_end": ri, "coupling_end": w - ri}
-
-
 @pytest.mark.parametrize("name", ["compressor_original", "compressor_reduced"])
 def test_fe_statics_equal_the_lever_rule(name):
     # determinate supports and a consistent load vector: equal to round-off (1e-9 relative)
     mach = cases.load(name).machine
     fe = fc.static_bearing_loads(mach)
-    hand = lever_rule_loads(mach)
+    hand = simple_support_loads(mach)           # negative = downward
     for k in hand:
-        assert fe[k] == pytest.approx(hand[k], rel=1e-9)
+        assert fe[k] == pytest.approx(-hand[k], rel=1e-9)
 
 
 def test_impeller_inertia_model_reproduces_a_thin_uniform_annulus():

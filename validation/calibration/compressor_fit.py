@@ -19,8 +19,7 @@ Statics: with two simple supports the bearing reactions are statically determina
 R_i = (sum_k W_k z_k - W z_c) / (z_i - z_c), R_c = W - R_i, so 625 lbm and R_i = 770 lbf fix the
 rotor's centre of gravity 13475/625 - 17.5 = 4.06 in outboard of the impeller bearing. Given the rest
 of the layout, they fix the impeller mass and its overhang (`solve_impeller`). They are computed from
-the FE model itself (`static_bearing_loads`: the consistent gravity load of `rotor.assemble` on the
-planar stiffness with the bearing translations pinned).
+the FE model itself (`static_bearing_loads`: the gravity statics of `tpjb.linear.rotordynamics`).
 
 Criticals: classical undamped critical speeds (planar, no gyroscopics, bearings to rigid ground) of
 `tpjb.linear.rotordynamics.critical_speeds`.
@@ -61,7 +60,8 @@ from pathlib import Path
 
 import numpy as np
 
-from tpjb.nonlinear.rotor import assemble, rotor_mass
+from tpjb.linear.rotordynamics import static_loads
+from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
 from tpjb.reference.cases.machine import MachineCase, load_machine
 from tpjb.reference.units import to_si
@@ -369,30 +369,15 @@ def build_case(layout: Layout, variant: str) -> MachineCase:
 
 
 # ---- statics and criticals ------------------------------------------------------------------------
-def _planar_gravity_statics(machine, mats, extra: dict | None = None) -> np.ndarray:
-    """Reactions (n_bearings,) [N] of the planar (y-z) FE model on simple supports under its
-    consistent gravity load plus `extra` point loads {station: downward force [N]}."""
-    K = mats.planar_K
-    f = np.zeros(K.shape[0])
-    f[0::2] = mats.gravity[1::4]            # planar w = y
-    f[1::2] = -mats.gravity[2::4]           # planar psi = -theta_x
-    for station, w in (extra or {}).items():
-        f[2 * station] -= w
-    fixed = [2 * b.station for b in machine.bearings]
-    free = np.setdiff1d(np.arange(K.shape[0]), fixed)
-    u = np.zeros_like(f)
-    u[free] = np.linalg.solve(K[np.ix_(free, free)], f[free])
-    return K[fixed] @ u - f[fixed]
-
-
 def static_bearing_loads(machine, extra: dict | None = None) -> dict:
-    """Gravity loads on the bearings [N], signed downward (Table 3 convention: +770 lbf is down,
-    -145 lbf is up), from the FE model: planar (y-z) stiffness K and consistent gravity load f of
-    `rotor.assemble`, bearing translations pinned (simple supports), K_ff u_f = f_f; the reaction
-    on the rotor R = K_rf u_f - f_r (upward positive) equals the downward load on the bearing.
-    extra: optional {station: downward point load [N]} added to the weight."""
-    r = _planar_gravity_statics(machine, assemble(machine.rotor), extra)
-    return {b.name: float(v) for b, v in zip(machine.bearings, r)}
+    """Gravity loads on the bearings [N], signed downward (the Table 3 convention: +770 lbf is
+    down, -145 lbf is up): minus the vertical component of the loads of
+    `tpjb.linear.rotordynamics.static_loads` (rotor on its case bearing springs, rigid ground; two
+    supports are statically determinate, so the stiffness does not enter). extra: optional
+    {station: downward point load [N]} added to the weight."""
+    point = {s: (0.0, -w) for s, w in (extra or {}).items()}
+    st = static_loads(machine, point_loads=point)
+    return {name: float(-v) for name, v in zip(st.bearings, st.bearing_loads[:, 1])}
 
 
 def criticals(machine, n: int = 2) -> np.ndarray:

@@ -6,8 +6,10 @@ Computed from the case files through the project's models:
 * rotating weight: `tpjb.nonlinear.rotor.rotor_mass` of the original rotor;
 * static bearing loads: gravity statics of `tpjb.linear.rotordynamics.static_loads` (rotor on the
   bearing springs; two supports are statically determinate, so the loads do not depend on the
-  stiffness), signed downward as in Table 3 (+770 lbf down, -145 lbf = 145 lbf up). The pinned-
-  support FE statics of `fit_compressor.static_bearing_loads` is reported beside it (second route);
+  stiffness), signed downward as in Table 3 (+770 lbf down, -145 lbf = 145 lbf up). The lever rule
+  on two simple (pinned) supports over the element and disk weights
+  (`tpjb.reference.analytic_rotor.simple_support_loads`) is reported beside it (second route,
+  ``load_*_pinned_lbf``);
 * first two undamped critical speeds, original and reduced, with the 1987 bearing stiffnesses
   (450,000 lbf/in impeller end, 350,000 lbf/in coupling end; planar, no gyroscopics, rigid ground:
   `tpjb.linear.rotordynamics.critical_speeds`), and the shifts 1 - f_reduced / f_original.
@@ -37,6 +39,7 @@ import math
 from tpjb.linear.rotordynamics import critical_speeds, static_loads
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
+from tpjb.reference.analytic_rotor import simple_support_loads
 from tpjb.reference.units import from_si, to_si
 from tpjb.validation.calibration import compressor_fit as fc
 from tpjb.validation.registry import StudyResult, check, study
@@ -58,11 +61,11 @@ def reconstruction_metrics(original, reduced) -> dict:
     out = {"weight_lbm": from_si(rotor_mass(m0.rotor), "mass", "lb"),
            "weight_reduced_lbm": from_si(rotor_mass(m1.rotor), "mass", "lb")}
     st = static_loads(m0, stiffness_1987(m0))
-    pinned = fc.static_bearing_loads(m0)
+    pinned = simple_support_loads(m0)
     for b, name in enumerate(st.bearings):
         side = name.split("_")[0]
         out[f"load_{side}_lbf"] = from_si(-st.bearing_loads[b, 1], "force", "lbf")
-        out[f"load_{side}_pinned_lbf"] = from_si(pinned[name], "force", "lbf")
+        out[f"load_{side}_pinned_lbf"] = from_si(-pinned[name], "force", "lbf")
     st1 = static_loads(m1, stiffness_1987(m1))
     for b, name in enumerate(st1.bearings):
         out[f"load_{name.split('_')[0]}_reduced_lbf"] = from_si(-st1.bearing_loads[b, 1], "force", "lbf")
