@@ -12,6 +12,19 @@ cSt inverts this (monotone for nu >= 1.81 cSt, i.e. SUS >= 32 at 100 F). A plain
 for a temperature is read as kelvin; every converted value must be finite. Angular speeds and
 accelerations must carry an angle unit ("rpm", "rad/s", "rev/s", "deg/s"): pint would read "Hz"
 as rad/s, a silent factor 2 pi for a shaft speed meant in revolutions per second.
+
+Unit constants: the SI value of one unit, by its exact definition, for code that converts fixed
+numbers (studies, plots and tests in US customary units) without parsing text. Multiply a number
+in the unit by the constant to get SI, divide an SI value by it to get the number in the unit:
+
+    INCH = 0.0254 m, MIL = 1e-3 in, LB = 0.45359237 kg (avoirdupois pound), OZ = LB / 16,
+    STANDARD_GRAVITY = 9.80665 m/s^2, LBF = LB * STANDARD_GRAVITY, PSI = LBF / INCH^2,
+    REYN = PSI * 1 s (lbf s / in^2), OZ_IN = OZ * INCH (unbalance), ATM = 101325 Pa,
+    RPM = pi / 30 rad/s (so n [rpm] = omega / RPM), LBF_PER_IN = LBF / INCH (stiffness),
+    LBF_S_PER_IN = LBF / INCH (damping, per unit velocity).
+
+These are the only unit constants of the package; tpjb.nonlinear and tpjb.linear need none (SI
+inside).
 """
 
 from __future__ import annotations
@@ -24,6 +37,20 @@ import pint
 from scipy.optimize import brentq
 
 from tpjb.nonlinear.errors import InputError
+
+INCH = 0.0254                       # m
+MIL = 2.54e-5                       # m, 1e-3 in
+LB = 0.45359237                     # kg
+OZ = 0.028349523125                 # kg, LB / 16
+STANDARD_GRAVITY = 9.80665          # m/s^2
+LBF = 4.4482216152605               # N, LB * STANDARD_GRAVITY
+PSI = LBF / INCH**2                 # Pa
+REYN = PSI                          # Pa s per lbf s / in^2
+OZ_IN = INCH * OZ                   # kg m
+ATM = 101325.0                      # Pa
+RPM = math.pi / 30.0                # rad/s per rpm
+LBF_PER_IN = LBF / INCH             # N/m per lbf/in
+LBF_S_PER_IN = LBF / INCH           # N s/m per lbf s/in
 
 ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 ureg.define("reyn = lbf * second / inch**2")

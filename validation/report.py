@@ -1,4 +1,4 @@
-"""Writing results: atomic file writes, and the validation report (Markdown + figures).
+"""The validation report (Markdown + figures), written atomically.
 
 `write_report(results, directory)` writes `directory/report.md`: a summary table (verdict, time,
 one-line message per study), then per study its metrics with targets and tolerances, its table
@@ -14,14 +14,9 @@ import os
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
-from tpjb.nonlinear.results import write_atomic as _write_atomic
+from tpjb.nonlinear.results import write_atomic
 
 MAX_TABLE_ROWS = 40
-
-
-def write_atomic(path, data) -> Path:
-    """Write `data` (text or bytes) to `path` atomically (see `tpjb.nonlinear.results.write_atomic`)."""
-    return Path(_write_atomic(path, data))
 
 
 def _fmt(v) -> str:
@@ -97,4 +92,4 @@ def write_report(results, directory, *, quick: bool = False) -> Path:
             out += ["", f"![{r.name}]({rel})"]
         if r.table:
             out += [""] + _rows_table(r.table)
-    return write_atomic(directory / "report.md", "\n".join(out) + "\n")
+    return Path(write_atomic(directory / "report.md", "\n".join(out) + "\n"))

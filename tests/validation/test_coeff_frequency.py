@@ -5,7 +5,7 @@ import math
 import pytest
 
 from tpjb.validation import registry as study
-from tpjb.validation.plots.coefficient_frequency import coeff_frequency_figures
+from tpjb.validation.plots.coefficients import coeff_frequency_figures
 
 
 @pytest.fixture(scope="module")

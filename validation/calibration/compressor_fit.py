@@ -564,7 +564,7 @@ HEADER = """# Overhung compressor of Armentrout 2022 (Table 2) as a machine case
 
 def write_cases(folder, layout: Layout = FITTED) -> list[Path]:
     """Write compressor_{original,reduced,alternate}.toml for `layout` into `folder`."""
-    from tpjb.validation.report import write_atomic
+    from tpjb.nonlinear.results import write_atomic
 
     paths = []
     for variant in ("original", "reduced", "alternate"):

@@ -1,95 +1,39 @@
-"""The `tpjb` command line. Thin: parse, call the public API, print or write files.
+"""The `tpjb` command line. Thin: parse, call the pipeline and the models, print, write files,
+plot (figures from `tpjb.validation.plots`). No physics here.
 
-Subcommands live in modules named `cli_<topic>.py` beside this one; each defines
-`register(subparsers)` that adds its parsers and sets `func` to a callable taking the parsed
-arguments and returning an exit code.
+Every module of this package is a group of subcommands and defines `register(subparsers)`, which
+adds its parsers and sets `func` to a callable taking the parsed arguments and returning an exit
+code; `build_parser` discovers them (`cases` and `validate` first, the rest by name).
+
+| module         | subcommands |
+|----------------|-------------|
+| `cases`        | `tpjb cases`: the built-in case files |
+| `validate`     | `tpjb validate`: run studies, print metrics, write JSON and the report |
+| `coefficients` | `tpjb coefficients`: reduced bearing coefficients against speed |
+| `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
+| `transient`    | `tpjb orbit`, `simulate`, `startup` |
+
+Bad input is an `InputError`: `main` prints it on one line and returns 2.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
-import json
 import pkgutil
 import sys
 
-
-def _cmd_cases(args) -> int:
-    from tpjb.reference import cases
-
-    for name, summary in cases.available():
-        print(f"{name:28s} {summary}")
-    return 0
-
-
-def _fmt(v: float) -> str:
-    return f"{v:.4g}"
-
-
-def _cmd_validate(args) -> int:
-    from tpjb.validation import registry as study
-
-    known = study.available()
-    names = args.studies or list(known)
-    unknown = [n for n in names if n not in known]
-    if unknown:
-        print(f"tpjb validate: unknown study {', '.join(unknown)}; known: {', '.join(known)}",
-              file=sys.stderr)
-        return 2
-    results = []
-    to_stdout_json = args.json == "-"
-    log = sys.stderr if to_stdout_json else sys.stdout
-    for name in names:
-        r = study.run_study(name, quick=args.quick)
-        results.append(r)
-        verdict = "PASS" if r.passed else "FAIL"
-        print(f"{verdict}  {name:26s} {r.seconds:7.1f} s  {r.message.splitlines()[0] if r.message else ''}",
-              file=log)
-        for k, v in r.metrics.items():
-            tol = r.tolerances.get(k)
-            target = r.targets.get(k)
-            tol_text = "" if tol is None else (
-                f"  (tolerance {_fmt(tol)})" if target is None
-                else f"  (target {_fmt(target)} +- {_fmt(tol)})")
-            print(f"        {k:40s} {_fmt(v):>12s}{tol_text}", file=log)
-    doc = {"studies": [r.to_dict() for r in results]}
-    if args.json:
-        text = json.dumps(doc, indent=2, allow_nan=False)
-        if to_stdout_json:
-            print(text)
-        else:
-            from tpjb.validation.report import write_atomic
-
-            write_atomic(args.json, text)
-    if args.report:
-        from tpjb.validation.report import write_report
-
-        path = write_report(results, args.report, quick=args.quick)
-        print(f"report written to {path}", file=log)
-    n_fail = sum(not r.passed for r in results)
-    print(f"{len(results) - n_fail} passed, {n_fail} failed", file=log)
-    return 1 if n_fail else 0
+_FIRST = ("cases", "validate")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="tpjb", description="Tilting-pad journal bearing models")
-    sub = parser.add_subparsers(dest="command", required=True)
-
-    p = sub.add_parser("cases", help="list the built-in reference cases")
-    p.set_defaults(func=_cmd_cases)
-
-    p = sub.add_parser("validate", help="run validation studies and print a table")
-    p.add_argument("studies", nargs="*", metavar="STUDY", help="studies to run (default: all)")
-    p.add_argument("--quick", action="store_true", help="fast versions of the studies")
-    p.add_argument("--json", metavar="PATH|-", help="write results as JSON ('-' for stdout)")
-    p.add_argument("--report", metavar="DIR",
-                   help="write a Markdown report with figures to DIR/report.md")
-    p.set_defaults(func=_cmd_validate)
-
     import tpjb.validation.cli as pkg
 
-    for info in sorted(pkgutil.iter_modules(pkg.__path__), key=lambda i: i.name):
-        importlib.import_module(f"{pkg.__name__}.{info.name}").register(sub)
+    parser = argparse.ArgumentParser(prog="tpjb", description="Tilting-pad journal bearing models")
+    sub = parser.add_subparsers(dest="command", required=True)
+    names = sorted(info.name for info in pkgutil.iter_modules(pkg.__path__))
+    for name in [n for n in _FIRST if n in names] + [n for n in names if n not in _FIRST]:
+        importlib.import_module(f"{pkg.__name__}.{name}").register(sub)
     return parser
 
 

@@ -96,7 +96,7 @@ def table_rows(series, units: str):
 
 
 def run(args) -> int:
-    from tpjb.validation.report import write_atomic
+    from tpjb.nonlinear.results import write_atomic
 
     if not (math.isfinite(args.whirl_ratio) and args.whirl_ratio >= 0):
         raise InputError("--whirl-ratio", args.whirl_ratio, "a finite ratio >= 0")

@@ -17,7 +17,7 @@ case file's coefficients, default), synchronous (the case's bearing models linea
 gravity static loads, reduced at omega = Omega), frequency (reduced 2x2 at each mode's own frequency,
 `campbell_frequency`), pad-dofs (the pad DOFs in the state). Unbalance: "AMOUNT @ STATION [@ PHASE]", STATION a named
 station of the case or an index; repeatable. Reports in US customary units (rpm, mil, lbf) or SI with
---units si. Plots are written with matplotlib's Agg canvas (no display needed).
+--units si. Figures: `tpjb.validation.plots.rotor`.
 """
 
 from __future__ import annotations
@@ -32,6 +32,7 @@ import numpy as np
 
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference.units import from_si, to_si
+from tpjb.validation.plots.rotor import plot_campbell, plot_critical_map, plot_modes, plot_unbalance_response
 
 UNITS = {"us": {"length": ("mil", "mil"), "force": ("lbf", "lbf"), "stiffness": ("lbf/in", "lbf/in")},
          "si": {"length": ("um", "micrometer"), "force": ("N", "N"), "stiffness": ("N/m", "N/m")}}
@@ -127,7 +128,7 @@ def _rpm(w):
 
 
 def _write_text(path, text: str) -> None:
-    from tpjb.validation.report import write_atomic
+    from tpjb.nonlinear.results import write_atomic
 
     write_atomic(path, text)
     print(f"wrote {path}")
@@ -140,102 +141,6 @@ def _write_csv(path, header: list[str], rows) -> None:
     for r in rows:
         w.writerow([f"{v:.8g}" if isinstance(v, float) else v for v in r])
     _write_text(path, buf.getvalue())
-
-
-def _save_figure(fig, path) -> None:
-    from tpjb.validation.report import write_atomic
-
-    buf = io.BytesIO()
-    fmt = str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else "png"
-    fig.savefig(buf, format=fmt, dpi=120)
-    write_atomic(path, buf.getvalue())
-    print(f"wrote {path}")
-
-
-def _new_figure(rows: int = 1, cols: int = 1, size=(8.0, 5.0)):
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=size, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig, fig.subplots(rows, cols, squeeze=False)
-
-
-# ---- plots (separate from computing) -------------------------------------------------------------
-def plot_modes(modes, machine, path, n: int, title: str = "") -> None:
-    """Mode shapes (x translation vs axial position) of the lowest `n` x-z plane modes."""
-    fig, ax = _new_figure()
-    ax = ax[0, 0]
-    z_in = np.asarray(machine.rotor.station_z) / 0.0254
-    idx = np.nonzero(modes.plane == 0)[0][:n]
-    for i in idx:
-        shape = modes.station_shape(i)[:, 0]
-        ax.plot(z_in, shape, label=f"{_rpm(modes.frequencies[i]):.0f} rpm")
-    for b in machine.bearings:
-        ax.axvline(z_in[b.station], color="0.5", ls=":", lw=1)
-        ax.annotate(b.name, (z_in[b.station], 1.02), ha="center", fontsize=8)
-    ax.axhline(0.0, color="0.7", lw=0.8)
-    ax.set(xlabel="axial position [in]", ylabel="x translation (normalised)",
-           title=title or "undamped modes")
-    ax.legend(fontsize=8)
-    _save_figure(fig, path)
-
-
-def plot_critical_map(result, path, unit: str, factor: float, rated_rpm=None, marks=()) -> None:
-    """Critical speeds vs bearing stiffness (log-log), rated speed line, case stiffness marks."""
-    fig, ax = _new_figure()
-    ax = ax[0, 0]
-    k = result.stiffness * factor
-    for j in range(result.criticals.shape[1]):
-        ax.loglog(k, _rpm(result.criticals[:, j]), label=f"mode {j + 1}")
-    if rated_rpm:
-        ax.axhline(rated_rpm, color="k", ls="--", lw=1, label="rated speed")
-    for name, kv in marks:
-        ax.axvline(kv * factor, color="0.5", ls=":", lw=1)
-        ax.annotate(name, (kv * factor, ax.get_ylim()[0]), rotation=90, fontsize=8, va="bottom")
-    ax.set(xlabel=f"bearing stiffness [{unit}]", ylabel="critical speed [rpm]",
-           title="undamped critical speed map")
-    ax.legend(fontsize=8)
-    _save_figure(fig, path)
-
-
-def plot_campbell(result, path, rated_rpm=None, title: str = "") -> None:
-    """Damped natural frequencies vs speed (forward solid, backward dashed), 1X line, log dec."""
-    fig, ax = _new_figure(2, 1, (8.0, 8.0))
-    s = _rpm(result.speeds)
-    for j in range(result.frequencies.shape[1]):
-        f = _rpm(result.frequencies[:, j])
-        fwd = result.whirl[:, j] > 0
-        ax[0, 0].plot(s, np.where(fwd, f, np.nan), "-", color=f"C{j % 10}")
-        ax[0, 0].plot(s, np.where(~fwd, f, np.nan), "--", color=f"C{j % 10}")
-        ax[1, 0].plot(s, result.log_decrement[:, j], color=f"C{j % 10}")
-    ax[0, 0].plot(s, s, "k-", lw=1, label="1X")
-    if rated_rpm:
-        for a in (ax[0, 0], ax[1, 0]):
-            a.axvline(rated_rpm, color="0.5", ls=":", lw=1)
-    ax[0, 0].set(ylabel="damped natural frequency [cpm]", title=title or "Campbell diagram (solid: forward)")
-    ax[1, 0].set(xlabel="speed [rpm]", ylabel="log decrement")
-    ax[0, 0].legend(fontsize=8)
-    _save_figure(fig, path)
-
-
-def plot_unbalance_response(result, path, ulen: str, lfac: float, uforce: str, ffac: float,
-                            title: str = "") -> None:
-    """Bode plots per bearing: relative journal orbit semi-major axis, x phase, dynamic load."""
-    fig, ax = _new_figure(3, 1, (8.0, 9.0))
-    s = _rpm(result.speeds)
-    for b, name in enumerate(result.bearings):
-        major = result.orbit(b)[0] * lfac
-        ax[0, 0].semilogy(s, major, label=name)
-        ax[1, 0].plot(s, np.degrees(np.angle(result.relative[:, b, 0])), label=name)
-        ax[2, 0].semilogy(s, result.load_amplitude(b) * ffac, label=name)
-    ax[0, 0].set(ylabel=f"orbit semi-major [{ulen} 0-pk]", title=title or "synchronous unbalance response")
-    ax[1, 0].set(ylabel="phase of x [deg]")
-    ax[2, 0].set(xlabel="speed [rpm]", ylabel=f"bearing dynamic load [{uforce} 0-pk]")
-    for a in ax[:, 0]:
-        a.legend(fontsize=8)
-        a.grid(True, which="both", alpha=0.3)
-    _save_figure(fig, path)
 
 
 # ---- commands -------------------------------------------------------------------------------------
@@ -268,7 +173,8 @@ def cmd_modes(args) -> int:
         _write_text(args.json, json.dumps({"case": case.name, "supports": args.supports,
                                            "modes": rows, "detail": res.to_dict()}, indent=2))
     if args.plot:
-        plot_modes(res, mach, args.plot, args.modes, f"{case.name}: undamped modes")
+        path = plot_modes(res, mach, args.plot, args.modes, f"{case.name}: undamped modes")
+        print(f"wrote {path}")
     return 0
 
 
@@ -308,7 +214,8 @@ def cmd_critical_map(args) -> int:
     if args.plot:
         marks = [(b.name, b.stiffness[0]) for b in mach.bearings if b.stiffness is not None]
         rated = _rpm(mach.rated_speed) if mach.rated_speed else None
-        plot_critical_map(res, args.plot, ku[0], fac, rated, marks)
+        path = plot_critical_map(res, args.plot, ku[0], fac, rated, marks)
+        print(f"wrote {path}")
     return 0
 
 
@@ -360,8 +267,9 @@ def cmd_campbell(args) -> int:
                                 for q in ("cpm", "log_dec", "whirl")]
         _write_csv(args.csv, head, rows)
     if args.plot:
-        plot_campbell(res, args.plot, _rpm(mach.rated_speed) if mach.rated_speed else None,
-                      f"{case.name}: Campbell diagram, bearings {model} (solid: forward)")
+        path = plot_campbell(res, args.plot, _rpm(mach.rated_speed) if mach.rated_speed else None,
+                             f"{case.name}: Campbell diagram, bearings {model} (solid: forward)")
+        print(f"wrote {path}")
     return 0
 
 
@@ -423,8 +331,9 @@ def cmd_unbalance_response(args) -> int:
                                            "units": args.units, "summary": summary,
                                            "response_si": res.to_dict()}, indent=2))
     if args.plot:
-        plot_unbalance_response(res, args.plot, lu[0], lfac, fu[0], ffac,
-                                f"{case.name}: synchronous unbalance response, bearings {model}")
+        path = plot_unbalance_response(res, args.plot, lu[0], lfac, fu[0], ffac,
+                                       f"{case.name}: synchronous unbalance response, bearings {model}")
+        print(f"wrote {path}")
     return 0
 
 

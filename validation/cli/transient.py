@@ -67,8 +67,7 @@ def _cmd_orbit(args) -> int:
         from tpjb.validation.plots.transient import orbit_figure
 
         _, _, bearing = bearing_case(args.case)
-        orbit_figure(result, bearing, revolutions=3, path=args.plot)
-        print(f"figure written to {args.plot}")
+        print(f"figure written to {orbit_figure(result, bearing, 3, args.plot)}")
     return 0
 
 
@@ -133,8 +132,8 @@ def _cmd_simulate(args) -> int:
         if args.plot and part is not None and part.t.shape[0] > 8:
             from tpjb.validation.plots.transient import machine_orbit_figure
 
-            machine_orbit_figure(part, machine_case(args.case).machine, 3, args.plot)
-            print(f"figure of the run up to the stop written to {args.plot}", file=sys.stderr)
+            path = machine_orbit_figure(part, machine_case(args.case).machine, 3, args.plot)
+            print(f"figure of the run up to the stop written to {path}", file=sys.stderr)
         return 1
     _machine_summary(result)
     if args.out:
@@ -142,8 +141,7 @@ def _cmd_simulate(args) -> int:
     if args.plot:
         from tpjb.validation.plots.transient import machine_orbit_figure
 
-        machine_orbit_figure(result, machine_case(args.case).machine, 3, args.plot)
-        print(f"figure written to {args.plot}")
+        print(f"figure written to {machine_orbit_figure(result, machine_case(args.case).machine, 3, args.plot)}")
     return 0
 
 
@@ -211,7 +209,7 @@ def _cmd_startup(args) -> int:
     else:
         with ProcessPoolExecutor(max_workers=n_jobs) as pool:
             outcomes = list(pool.map(_startup_one, jobs))
-    results = {}
+    curves = {}
     amount_of = {}
     failed = 0
     for label, amount, (path, err) in zip(labels, amounts, outcomes):
@@ -226,23 +224,21 @@ def _cmd_startup(args) -> int:
             label = f"{label} (stopped at {r.speed[-1] * 30 / math.pi:.0f} rpm)"
         else:
             r = MachineResult.load(path)
-        results[label] = r
+        responses = [speed_response(r, b) for b in range(len(r.bearings))]
+        curves[label] = (r, responses)
         amount_of[label] = amount
-        for b, name in enumerate(r.bearings):
-            s = speed_response(r, b)
+        for b, (name, s) in enumerate(zip(r.bearings, responses)):
             C = r.metadata["clearances_m"][b]
             print(f"{label:>10s} {name:>14s}: peak at {s['peak_speed'] * 30 / math.pi:6.0f} rpm, "
                   f"half pk-pk {100 * s['peak_half_pp'] / C:5.1f} % of C_b, dynamic load "
                   f"{s['peak_dynamic_load'] / LBF:6.0f} lbf, pivot unloaded over "
                   f"{100 * s['unloaded_speed_fraction']:.1f} % of the speed range, "
                   f"{len(s['jumps'])} jumps; wall {r.metadata['solver']['wall_s']:.0f} s")
-    if args.plot and results:
+    if args.plot and curves:
         from tpjb.validation.plots.transient import startup_figure, startup_summary_figure
 
-        p1 = os.path.join(args.out, "startup_response.png")
-        p2 = os.path.join(args.out, "startup_summary.png")
-        startup_figure(results, p1)
-        startup_summary_figure(results, amount_of, p2)
+        p1 = startup_figure(curves, os.path.join(args.out, "startup_response.png"))
+        p2 = startup_summary_figure(curves, amount_of, os.path.join(args.out, "startup_summary.png"))
         print(f"figures written to {p1}, {p2}")
     return 1 if failed else 0
 

@@ -1,26 +1,51 @@
-"""Plots of transient results (separate from the computation; matplotlib, Agg backend).
+"""Figures of transient results: orbits, pivot loads, startup responses (drawn from result
+objects; matplotlib, Agg backend). Each returns the path written (`figure.save`).
 
-    orbit_figure(result, bearing, revolutions=3, path=None) -> matplotlib Figure
-
-Top: the journal orbit of the last `revolutions`, normalised by the set clearance C_b, with the
-clearance circle, each pad drawn as an arc (schematically, outside the circle) and its pivot as a
-marker at the pivot angle. Bottom: every pad's pivot load [lbf] against time in revolutions over
-the same window (a load of exactly 0 is a separated pivot).
+    orbit_figure(result, bearing, revolutions, path)       bearing-only run (`tpjb orbit`)
+        Top: the journal orbit of the last `revolutions`, normalised by the set clearance C_b, with
+        the clearance circle, each pad drawn as an arc (schematically, outside the circle) and its
+        pivot as a marker at the pivot angle. Bottom: every pad's pivot load [lbf] against time in
+        revolutions over the same window (a load of exactly 0 is a separated pivot).
+    machine_orbit_figure(result, machine, revolutions, path)   every journal of a machine run
+    startup_figure(curves, path)                           response and dynamic load vs speed
+    startup_summary_figure(curves, amounts, path)          peaks vs unbalance
+        curves: {label: (MachineResult, [speed_response(result, b) per bearing])}
+        (`tpjb.nonlinear.results.speed_response`, computed by the caller)
+    startup_linear_figures(result, directory)              registered plot of `startup-vs-linear`
+    run_title(result) -> str                               case and film cavitation pressure(s)
 """
 
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 
-from tpjb.validation.plots.figure import pyplot
+from tpjb.reference.units import LBF, OZ_IN, PSI
+from tpjb.validation.plots.figure import pyplot, save
 
-LBF = 4.4482216152605
+
+def _draw_bearing(ax, bearing, pad_label: str = "", marker_size: float = 7,
+                  clearance_label: str | None = None) -> None:
+    """Clearance circle (radius 1 in units of C_b), each pad as an arc outside it and its pivot as
+    a marker at the pivot angle, labelled `pad_label` + pad index; equal axes to +-1.6."""
+    th = np.linspace(0, 2 * math.pi, 361)
+    ax.plot(np.cos(th), np.sin(th), "k--", lw=0.8, label=clearance_label)
+    for k, phi in enumerate(bearing.pivot_angles_rad):
+        a0, a1 = bearing.pad_edges(k)
+        arc = np.linspace(a0, a1, 60)
+        ax.plot(1.12 * np.cos(arc), 1.12 * np.sin(arc), color="tab:gray", lw=4, solid_capstyle="butt")
+        ax.plot(1.25 * math.cos(phi), 1.25 * math.sin(phi), "v", color="tab:red", ms=marker_size)
+        ax.annotate(f"{pad_label}{k}", (1.42 * math.cos(phi), 1.42 * math.sin(phi)), ha="center",
+                    va="center", fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.6, 1.6)
+    ax.set_ylim(-1.6, 1.6)
 
 
-def orbit_figure(result, bearing, revolutions: int = 3, path: str | None = None):
-    """Orbit (normalised by C_b) and pivot-load histories; saved to `path` when given."""
+def orbit_figure(result, bearing, revolutions: int, path) -> str:
+    """Orbit (normalised by C_b) and pivot-load histories, saved to `path`."""
     plt = pyplot()
 
     from tpjb.nonlinear.results import last_revolutions
@@ -32,21 +57,9 @@ def orbit_figure(result, bearing, revolutions: int = 3, path: str | None = None)
     x, y = result.state[mask, 0] / C, result.state[mask, 1] / C
     fig, (ax, bx) = plt.subplots(2, 1, figsize=(7.0, 10.0),
                                  gridspec_kw={"height_ratios": [1.4, 1.0]})
-    th = np.linspace(0, 2 * math.pi, 361)
-    ax.plot(np.cos(th), np.sin(th), "k--", lw=0.8, label="set clearance $C_b$")
-    for k, phi in enumerate(bearing.pivot_angles_rad):
-        a0, a1 = bearing.pad_edges(k)
-        arc = np.linspace(a0, a1, 60)
-        ax.plot(1.12 * np.cos(arc), 1.12 * np.sin(arc), color="tab:gray", lw=4, solid_capstyle="butt")
-        ax.plot(1.25 * math.cos(phi), 1.25 * math.sin(phi), "v", color="tab:red",
-                ms=8, transform=ax.transData)
-        ax.annotate(f"pad {k}", (1.42 * math.cos(phi), 1.42 * math.sin(phi)), ha="center",
-                    va="center", fontsize=8)
+    _draw_bearing(ax, bearing, pad_label="pad ", marker_size=8, clearance_label="set clearance $C_b$")
     ax.plot(x, y, color="tab:blue", lw=1.2, label=f"orbit, last {revolutions} rev")
     ax.plot(x[-1], y[-1], "o", color="tab:blue", ms=4)
-    ax.set_aspect("equal")
-    ax.set_xlim(-1.6, 1.6)
-    ax.set_ylim(-1.6, 1.6)
     ax.set_xlabel("x / C_b")
     ax.set_ylabel("y / C_b")
     meta = result.metadata.get("input", {})
@@ -61,28 +74,10 @@ def orbit_figure(result, bearing, revolutions: int = 3, path: str | None = None)
     bx.set_ylabel("pivot load [lbf]")
     bx.grid(alpha=0.3)
     bx.legend(fontsize=8, ncol=min(5, result.n_pads))
-    fig.tight_layout()
-    if path:
-        fig.savefig(path, dpi=120)
-    return fig
+    return save(fig, path, dpi=120)
 
 
-def _draw_bearing(ax, bearing):
-    th = np.linspace(0, 2 * math.pi, 361)
-    ax.plot(np.cos(th), np.sin(th), "k--", lw=0.8)
-    for k, phi in enumerate(bearing.pivot_angles_rad):
-        a0, a1 = bearing.pad_edges(k)
-        arc = np.linspace(a0, a1, 60)
-        ax.plot(1.12 * np.cos(arc), 1.12 * np.sin(arc), color="tab:gray", lw=4, solid_capstyle="butt")
-        ax.plot(1.25 * math.cos(phi), 1.25 * math.sin(phi), "v", color="tab:red", ms=7)
-        ax.annotate(f"{k}", (1.42 * math.cos(phi), 1.42 * math.sin(phi)), ha="center",
-                    va="center", fontsize=8)
-    ax.set_aspect("equal")
-    ax.set_xlim(-1.6, 1.6)
-    ax.set_ylim(-1.6, 1.6)
-
-
-def machine_orbit_figure(result, machine, revolutions: int = 3, path: str | None = None):
+def machine_orbit_figure(result, machine, revolutions: int, path) -> str:
     """Orbit of every journal (normalised by its C_b, pads and pivots drawn) over the last
     `revolutions` of a constant-speed machine run, with each bearing's pivot loads beneath."""
     plt = pyplot()
@@ -111,10 +106,7 @@ def machine_orbit_figure(result, machine, revolutions: int = 3, path: str | None
         bx.set_ylabel("pivot load [lbf]")
         bx.grid(alpha=0.3)
         bx.legend(fontsize=8, ncol=3)
-    fig.tight_layout()
-    if path:
-        fig.savefig(path, dpi=110)
-    return fig
+    return save(fig, path, dpi=110)
 
 
 def run_title(result) -> str:
@@ -126,24 +118,21 @@ def run_title(result) -> str:
         return str(meta.get("case", ""))
     pc = sorted({b.get("lubricant", {}).get("cavitation_pressure", 0.0)
                  for b in inp.get("bearings", {}).values()})
-    pcs = ", ".join(f"{p / 6894.757293168:g} psi" for p in pc)
+    pcs = ", ".join(f"{p / PSI:g} psi" for p in pc)
     return f"{meta.get('case', inp.get('machine', ''))}: film cavitation pressure {pcs}"
 
 
-def startup_figure(results: dict, path: str | None = None):
+def startup_figure(curves: dict, path) -> str:
     """Response (half peak-to-peak / C_b) and dynamic bearing load [lbf] against speed [rpm] at
-    every bearing, one curve per unbalance level; results: {label: MachineResult}."""
+    every bearing, one curve per unbalance level; curves: {label: (MachineResult, responses)}."""
     plt = pyplot()
 
-    from tpjb.nonlinear.results import speed_response
-
-    first = next(iter(results.values()))
+    first = next(iter(curves.values()))[0]
     names = first.bearings
     fig, axes = plt.subplots(2, len(names), figsize=(6.0 * len(names), 8.0), squeeze=False)
     fig.suptitle(run_title(first), fontsize=10)
-    for label, r in results.items():
-        for b, name in enumerate(names):
-            s = speed_response(r, b)
+    for label, (r, responses) in curves.items():
+        for b, s in enumerate(responses):
             C = r.metadata["clearances_m"][b]
             rpm = s["speed"] * 30 / math.pi
             axes[0, b].plot(rpm, s["half_pp"] / C, lw=1.0, label=label)
@@ -156,28 +145,22 @@ def startup_figure(results: dict, path: str | None = None):
             ax.set_xlabel("speed [rpm]")
             ax.grid(alpha=0.3)
             ax.legend(fontsize=8)
-    fig.tight_layout()
-    if path:
-        fig.savefig(path, dpi=110)
-    return fig
+    return save(fig, path, dpi=110)
 
 
-def startup_summary_figure(results: dict, amounts: dict, path: str | None = None):
+def startup_summary_figure(curves: dict, amounts: dict, path) -> str:
     """Speed of peak response, peak response (/C_b) and peak dynamic load against unbalance
-    [oz in], per bearing; amounts: {label: unbalance [kg m]}."""
+    [oz in], per bearing; curves as `startup_figure`, amounts: {label: unbalance [kg m]}."""
     plt = pyplot()
 
-    from tpjb.nonlinear.results import speed_response
-
-    ozin = 0.0254 * 0.028349523125
-    first = next(iter(results.values()))
+    first = next(iter(curves.values()))[0]
     fig, axes = plt.subplots(1, 3, figsize=(15.0, 4.5))
     fig.suptitle(run_title(first), fontsize=10)
     for b, name in enumerate(first.bearings):
         u, sp, pk, dl = [], [], [], []
-        for label, r in results.items():
-            s = speed_response(r, b)
-            u.append(amounts[label] / ozin)
+        for label, (r, responses) in curves.items():
+            s = responses[b]
+            u.append(amounts[label] / OZ_IN)
             sp.append(s["peak_speed"] * 30 / math.pi)
             pk.append(s["peak_half_pp"] / r.metadata["clearances_m"][b])
             dl.append(s["peak_dynamic_load"] / LBF)
@@ -192,7 +175,27 @@ def startup_summary_figure(results: dict, amounts: dict, path: str | None = None
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    if path:
-        fig.savefig(path, dpi=110)
-    return fig
+    return save(fig, path, dpi=110)
+
+
+# ---- startup-vs-linear ---------------------------------------------------------------------------
+def startup_linear_figures(result, directory) -> list[str]:
+    """Write the figure into `directory`; returns its path in a list."""
+    plt = pyplot()
+
+    rows = result.table
+    names = sorted({r["bearing"] for r in rows})
+    fig, axes = plt.subplots(len(names), 1, figsize=(7.5, 3.2 * len(names)), squeeze=False)
+    for ax, name in zip(axes[:, 0], names):
+        sel = [r for r in rows if r["bearing"] == name]
+        sp = [r["speed_rpm"] for r in sel]
+        keys = [k for k in sel[0] if k.endswith("_mil")]
+        styles = {"linear_mil": "k-", "extrapolated_mil": "g:"}
+        for k in keys:
+            ax.plot(sp, [r[k] for r in sel], styles.get(k, "--"), label=k.replace("_mil", ""))
+        ax.set_title(f"{name}: ramp response vs linear (1 oz in, alternate bearings)", fontsize=9)
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel("half pk-pk [mil]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    return [save(fig, Path(directory) / "startup_vs_linear.png", dpi=120)]

@@ -115,7 +115,7 @@ from tpjb.nonlinear.film import FilmModel
 from tpjb.nonlinear.system import BearingBlock, bearing_forces, pad_derivatives
 from tpjb.reference import cases
 from tpjb.reference.units import from_si
-from tpjb.validation.plots import coefficient_frequency as plots_coeff_frequency
+from tpjb.validation.plots import coefficients as plots_coefficients
 from tpjb.validation.registry import StudyResult, check, study
 
 INCH = 0.0254
@@ -593,7 +593,7 @@ def linear_part(tag: str, b: Bearing, pt: co.BearingPoint, journal_mass: float) 
 
 @study("coeff-frequency", "Table-1 reduced K(omega), C(omega) vs whirl ratio for three pivots; "
        "time-domain impedance identification with the nonlinear pads; why Cxx < 0 at low whirl",
-       plot=plots_coeff_frequency.coeff_frequency_figures)
+       plot=plots_coefficients.coeff_frequency_figures)
 def run(quick: bool = False) -> StudyResult:
     """Quick: time-domain check at 4 whirl ratios (default and rigid pivots), amplitude halving at
     2 of them; full: 7 ratios, all three pivots, halving everywhere."""

@@ -113,7 +113,7 @@ import time
 
 import numpy as np
 
-from tpjb.validation.plots import compressor_stability as plots_compressor_stability
+from tpjb.validation.plots import stability as plots_stability
 from tpjb.linear.padded_system import BearingModels
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.what_if import cavitation_change, with_bearings
@@ -549,7 +549,7 @@ def _onset(rows, name):
 
 @study("compressor-stability", "compressor least-stable modes with pad DOFs: three configurations vs "
        "speed, input sensitivity at 6300 rpm, energy split per bearing and pad",
-       plot=plots_compressor_stability.compressor_stability_figures)
+       plot=plots_stability.compressor_stability_figures)
 def run(quick: bool = False) -> StudyResult:
     from tpjb.reference import cases
 

@@ -59,7 +59,7 @@ from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_machine
 from tpjb.validation.studies.stability.compressor import modes_at, peaks
-from tpjb.validation.plots.instability import instability_growth_figures
+from tpjb.validation.plots.stability import instability_growth_figures
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
                                                    machine_equilibrium, machine_system)

@@ -42,7 +42,7 @@ import time
 import numpy as np
 
 from tpjb.nonlinear.results import speed_response
-from tpjb.validation.plots.startup_linear import startup_linear_figures
+from tpjb.validation.plots.transient import startup_linear_figures
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.linear.statespace import unbalance_at
 from tpjb.validation.pipeline.machine_runs import machine_case, startup_run
