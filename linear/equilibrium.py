@@ -92,8 +92,6 @@ from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.nonlinear.errors import InputError, SimulationError
 
-RPM = 60.0 / (2.0 * math.pi)
-
 
 class EquilibriumError(SimulationError):
     """No static equilibrium: `partial` is a dict of what was reached (load fraction, q, residual)."""
@@ -628,7 +626,7 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
     pads_only[:2] = False
 
     def describe():
-        return (f"bearing {bearing.name!r} at {speed * RPM:.6g} rpm ({speed:.6g} rad/s) under load "
+        return (f"bearing {bearing.name!r} at {speed:.6g} rad/s ({speed / (2 * math.pi):.6g} Hz) under load "
                 f"({w[0]:.6g}, {w[1]:.6g}) N")
 
     def attempt(q0, lam, shift=True):

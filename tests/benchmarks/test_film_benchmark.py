@@ -16,9 +16,9 @@ from numba import njit
 
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing, Lubricant
+from tpjb.reference.units import MIL
 
 N_EVAL = 10_000
-MIL = 2.54e-5
 _PER_EVAL: dict[int, float] = {}
 
 

@@ -18,9 +18,8 @@ import pytest
 
 from tpjb.nonlinear.bearing import Bearing, Lubricant
 from tpjb.reference import reynolds2d as r2
+from tpjb.reference.units import INCH as IN, MIL, REYN
 
-IN, MIL = 0.0254, 0.0254e-3
-REYN = 6894.757293168361                  # Pa s per lbf s / in^2
 OMEGA = 3600.0 * 2.0 * math.pi / 60.0     # rad/s
 
 BEARING = Bearing(name="Table 1", n_pads=4, diameter=5.0 * IN, length=4.0 * IN,

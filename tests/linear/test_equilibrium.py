@@ -13,6 +13,7 @@ from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.pivot import hertz_coefficient
 from tpjb.reference import cases
+from tpjb.reference.units import ATM, LBF
 
 CASE = cases.load("table1_bearing")
 B = CASE.bearing()
@@ -102,9 +103,9 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     float), the continuation in p_cav finds it. Checked like the Table-1 case: load carried to
     1e-9, every pad's film moment and pivot balance to 1e-9 of the load, lifted pads unloaded."""
     bc = cases.load("compressor_original_bearings")
-    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-101325.0)
+    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-ATM)
     b = dataclasses.replace(bc.bearings["coupling_end"], lubricant=lub)
-    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
+    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * LBF])
     with pytest.raises(eqm.EquilibriumError):
         eqm._solve_equilibrium(b, speed, w)
     r = eqm.solve_equilibrium(b, speed, w)
@@ -121,7 +122,7 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
 
 
 def test_no_equilibrium_is_a_clear_error():
-    with pytest.raises(eqm.EquilibriumError, match=r"'example'.*3600 rpm.*-2e\+07") as info:
+    with pytest.raises(eqm.EquilibriumError, match=r"'example'.*376.991 rad/s \(60 Hz\).*-2e\+07") as info:
         eqm.solve_equilibrium(B, SPEED, (0.0, -2e7))
     # What was reached is reported: a load fraction short of 1 (continuation stalled), or the
     # full load at a film thinner than the floor (here e/C_b ~ 35 on the crushed Hertz pivots).

@@ -10,10 +10,10 @@ from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
 from tpjb.linear.statespace import unbalance_at
+from tpjb.reference.units import OZ_IN, RPM, STANDARD_GRAVITY
 from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
                                                    machine_linear_start, machine_system)
 
-RPM = math.pi / 30.0
 
 
 @pytest.fixture(scope="module")
@@ -97,7 +97,7 @@ def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic()
 
     w = 6300 * RPM
     c = machine_case("compressor_alternate")
-    u = unbalance_at(c.machine, "impeller", 0.7 * 0.0254 * 0.028349523125)       # 0.7 oz in
+    u = unbalance_at(c.machine, "impeller", 0.7 * OZ_IN)       # 0.7 oz in
     ms = machine_system("compressor_alternate", w, (u,), cutoff_factor=80.0)
     bal = machine_system("compressor_alternate", w, (), cutoff_factor=80.0)
     eq = solve_machine_statics(bal, machine_linear_start(bal, w))
@@ -138,7 +138,7 @@ def test_linear_statics_with_pad_weight_match_the_machine_newton_statics(alterna
     jt = ms.journal_positions(res.y)
     for b, (sup, load) in enumerate(zip(ms.machine.bearings, loads)):
         C = sup.bearing.set_clearance
-        with_w = solve_equilibrium(sup.bearing, 6300 * RPM, load, pad_gravity=9.80665)
+        with_w = solve_equilibrium(sup.bearing, 6300 * RPM, load, pad_gravity=STANDARD_GRAVITY)
         without = solve_equilibrium(sup.bearing, 6300 * RPM, load)
         assert np.max(np.abs(with_w.journal - jt[b])) <= 1e-5 * C
         assert np.max(np.abs(without.journal - jt[b])) > 1e-5 * C

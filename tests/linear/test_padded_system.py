@@ -13,6 +13,7 @@ from tpjb.linear.statespace import unbalance_at, unbalance_response
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import (BearingSupport, Casing, CasingSupport, Disk, Machine, Rotor,
                                   ShaftElement)
+from tpjb.reference.units import LBF, OZ_IN
 
 
 def machine(casing: bool = False, k=5e7, c=2e3) -> Machine:
@@ -186,11 +187,11 @@ def test_compressor_bearing_models_pad_dofs_match_reduced_at_rated_speed():
 
     mach = cases.load("compressor_original").machine
     mod = ps.BearingModels(mach)
-    loads = dict(zip([b.name for b in mach.bearings], mod.loads[:, 1] / 4.4482216152605))
+    loads = dict(zip([b.name for b in mach.bearings], mod.loads[:, 1] / LBF))
     assert abs(loads["impeller_end"] + 770) <= 0.03 * 770       # MODEL.md 3: within 3 %
     assert abs(loads["coupling_end"] - 145) <= 0.03 * 145
     w = [6300 * math.pi / 30]
-    u = [unbalance_at(mach, "impeller", 4.5 * 0.0254 * 0.028349523125)]
+    u = [unbalance_at(mach, "impeller", 4.5 * OZ_IN)]
     a = ps.unbalance_response_pad_dofs(mach, u, w, mod, supports=False)
     b = unbalance_response(mach, u, w, impedance=mod.impedance, supports=False)
     assert np.max(np.abs(a.relative - b.relative)) <= 1e-10 * np.max(np.abs(b.relative))

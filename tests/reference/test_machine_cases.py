@@ -1,8 +1,9 @@
 """Machine case files (kind = "machine"): the three compressor cases and the parser's checks.
 
 Expected values are the published inputs (Armentrout 2022, Tables 2-4 and MODEL.md section 3)
-converted with exact unit factors written out here (1 in = 0.0254 m, 1 lbf = 4.4482216152605 N,
-1 lb = 0.45359237 kg, 1 oz = 0.028349523125 kg), not through the package's unit module.
+converted with the exact unit constants of `tpjb.reference.units` (1 in = 0.0254 m,
+1 lbf = 4.4482216152605 N, 1 lb = 0.45359237 kg, 1 oz = 0.028349523125 kg; plain numbers, checked
+against those definitions in tests/reference/test_units.py), not through its text parser.
 """
 
 import copy
@@ -15,8 +16,8 @@ import pytest
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import cases
 from tpjb.reference.cases.machine import MachineCase, load_machine
+from tpjb.reference.units import INCH as IN, LB, LBF, OZ
 
-IN, LBF, LB, OZ = 0.0254, 4.4482216152605, 0.45359237, 0.028349523125
 CASES = Path(cases.__file__).parent
 NAMES = ("compressor_original", "compressor_reduced", "compressor_alternate")
 REL = 1e-12   # exact unit factors: only round-off of a few multiplications

@@ -15,10 +15,9 @@ import pytest
 from tpjb.nonlinear.bearing import Bearing, Lubricant
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import analytic, reynolds2d as r2
+from tpjb.reference.units import INCH as IN, MIL, REYN
 
 C, R, MU, OMEGA = 1.0e-4, 0.05, 0.01, 100.0
-IN, MIL = 0.0254, 0.0254e-3
-REYN = 6894.757293168361          # Pa s per lbf s / in^2
 
 
 def _pad_case(n_theta, n_z, p_cav, tilt=True):

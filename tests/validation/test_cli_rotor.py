@@ -14,10 +14,10 @@ import pytest
 
 from tpjb.linear.rotordynamics import critical_speeds
 from tpjb.reference import cases
+from tpjb.reference.units import INCH as IN, LBF, OZ
 from tpjb.validation import cli
 from tpjb.validation.studies.compressor.linear_1987 import response
 
-LBF, IN = 4.4482216152605, 0.0254
 STIFF = "impeller_end=450000 lbf/in, coupling_end=350000 lbf/in"
 
 
@@ -85,7 +85,7 @@ def test_unbalance_response_quasi_static_lever_rule(tmp_path):
     case = cases.load("compressor_reduced")
     z = case.machine.rotor.station_z
     zc, zi, zu = (z[case.station(n)] for n in ("coupling_end", "impeller_end", "impeller"))
-    f = 10 * 0.028349523125 * IN * (30 * math.pi / 30) ** 2 / LBF
+    f = 10 * OZ * IN * (30 * math.pi / 30) ** 2 / LBF
     assert float(row["impeller_end_load_lbf"]) == pytest.approx(f * (zu - zc) / (zi - zc), rel=1e-3)
     assert float(row["coupling_end_load_lbf"]) == pytest.approx(f * (zu - zi) / (zi - zc), rel=1e-3)
 

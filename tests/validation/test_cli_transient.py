@@ -4,6 +4,7 @@ cleanly with exit code 2."""
 import pytest
 
 from tpjb.nonlinear.results import MachineResult, TransientResult
+from tpjb.reference.units import LBF, OZ_IN
 from tpjb.validation.cli import main
 
 
@@ -18,7 +19,7 @@ def test_orbit_command_writes_file_and_plot(tmp_path, capsys):
     assert "% of C_b" in text and "min film" in text
     r = TransientResult.load(out)
     # pint converts lbf with its exact definition; 1e-12 relative covers the last digit
-    assert abs(r.metadata["input"]["rotating_load_N"] / (2000 * 4.4482216152605) - 1) < 1e-12
+    assert abs(r.metadata["input"]["rotating_load_N"] / (2000 * LBF) - 1) < 1e-12
     assert r.metadata["input"]["cells"] == 16
     assert png.stat().st_size > 10000
 
@@ -32,10 +33,9 @@ def test_orbit_command_rejects_bad_units(capsys):
 def test_parse_unbalances():
     from tpjb.validation.cli.transient import parse_unbalances
 
-    ozin = 0.0254 * 0.028349523125          # 1 oz in in kg m (exact definitions)
     amounts, station = parse_unbalances("5,10,15,20 oz*in @ impeller")
     assert station == "impeller"
-    assert [a / ozin for a in amounts] == [pytest.approx(v, rel=1e-12) for v in (5, 10, 15, 20)]
+    assert [a / OZ_IN for a in amounts] == [pytest.approx(v, rel=1e-12) for v in (5, 10, 15, 20)]
     assert parse_unbalances("2 g*mm")[1] == "impeller"
 
 

@@ -15,11 +15,10 @@ import pytest
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
 from tpjb.reference.analytic_rotor import simple_support_loads
+from tpjb.reference.units import LB, LBF
 from tpjb.validation.calibration import compressor_fit as fc
 from tpjb.validation.registry import run_study
 
-LB, LBF, IN = 0.45359237, 4.4482216152605, 0.0254
-G = 9.80665
 
 
 @pytest.mark.parametrize("name", ["compressor_original", "compressor_reduced"])

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from tpjb.reference.units import LBF
 from tpjb.validation import registry as study
 
 
@@ -49,8 +50,7 @@ def test_one_inch_sphere_deflects_as_model_brief_says(pivot):
     # the approach at the loaded pad's own load; Hertz a ~ f^(2/3) carries it to 1000 lbf
     # (independent of the study: only the law's exponent). 10 % band: "about".
     row = next(r for r in pivot.table if r["pivot"] == "sphere R=1 in")
-    lbf = 4.4482216152605
-    a_1000 = row["approach_mil"] * (1000.0 * lbf / row["pad_load"]) ** (2.0 / 3.0)
+    a_1000 = row["approach_mil"] * (1000.0 * LBF / row["pad_load"]) ** (2.0 / 3.0)
     assert a_1000 == pytest.approx(1.3, rel=0.1)
 
 

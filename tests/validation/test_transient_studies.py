@@ -5,6 +5,7 @@ import math
 
 import pytest
 
+from tpjb.reference.units import STANDARD_GRAVITY
 from tpjb.validation.registry import available, run_study
 
 
@@ -66,7 +67,7 @@ def test_machine_linear_start_holds_journals_at_the_bearing_equilibria():
     loads = static_loads(ms.machine).bearing_loads
     jp = ms.journal_positions(y)
     for b, (sup, load) in enumerate(zip(ms.machine.bearings, loads)):
-        eq = solve_equilibrium(sup.bearing, w, load, pad_gravity=9.80665)
+        eq = solve_equilibrium(sup.bearing, w, load, pad_gravity=STANDARD_GRAVITY)
         # constraint solved by least squares in the null-space method: roundoff of O(1) rows
         assert np.allclose(jp[b], eq.journal, atol=1e-6 * sup.bearing.set_clearance)
         off, n = ms.layout.pad_offsets[b], ms.layout.pad_counts[b]

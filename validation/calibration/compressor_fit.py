@@ -64,11 +64,11 @@ from tpjb.linear.rotordynamics import static_loads
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
 from tpjb.reference.cases.machine import MachineCase, load_machine
-from tpjb.reference.units import to_si
+from tpjb.reference.units import LB, LBF, STANDARD_GRAVITY, to_si
 
 CASES_DIR = Path(cases.__file__).resolve().parent        # the built-in case files
 PAPER = "Armentrout 2022"
-STEEL_DENSITY_LB_IN3 = 0.2836      # 7850 kg/m^3
+STEEL_DENSITY_LB_IN3 = 0.2836      # lb/in^3: 7850 kg/m^3
 # Published values the reconstruction must reproduce (Armentrout 2022, Tables 2 and 3).
 TARGET_WEIGHT_LBM = 625.0
 TARGET_LOAD_LBF = {"impeller_end": 770.0, "coupling_end": -145.0}  # signed downward load on bearing
@@ -397,16 +397,13 @@ def solve_impeller(layout: Layout) -> Layout:
     a_i (bracketed root)."""
     from scipy.optimize import brentq
 
-    lbm, lbf = to_si("1 lb", "mass"), to_si("1 lbf", "force")
-    g = 9.80665
-
     def trial(a_i):
         lay = replace(layout, a_i=a_i, m_i=1e-6)
         mach = build_case(lay, "original").machine
-        m_i = TARGET_WEIGHT_LBM - rotor_mass(mach.rotor) / lbm
+        m_i = TARGET_WEIGHT_LBM - rotor_mass(mach.rotor) / LB
         imp = mach.stations["impeller"]
-        loads = static_bearing_loads(mach, {imp: m_i * lbm * g})
-        return replace(lay, m_i=m_i), loads["impeller_end"] / lbf - TARGET_LOAD_LBF["impeller_end"]
+        loads = static_bearing_loads(mach, {imp: m_i * LB * STANDARD_GRAVITY})
+        return replace(lay, m_i=m_i), loads["impeller_end"] / LBF - TARGET_LOAD_LBF["impeller_end"]
 
     lo = 1.75 + 0.5 * layout.impeller.hub_length + 0.25
     a = brentq(lambda x: trial(x)[1], lo, 40.0, xtol=1e-5)
@@ -415,13 +412,12 @@ def solve_impeller(layout: Layout) -> Layout:
 
 def evaluate(layout: Layout) -> dict:
     """Metrics of a layout: weight [lbm], static loads [lbf], criticals [rpm], shifts [-]."""
-    lbm, lbf = to_si("1 lb", "mass"), to_si("1 lbf", "force")
     orig, red = build_case(layout, "original").machine, build_case(layout, "reduced").machine
     f0, f1 = criticals(orig), criticals(red)
     loads = static_bearing_loads(orig)
-    return {"weight_lbm": rotor_mass(orig.rotor) / lbm,
-            "load_impeller_lbf": loads["impeller_end"] / lbf,
-            "load_coupling_lbf": loads["coupling_end"] / lbf,
+    return {"weight_lbm": rotor_mass(orig.rotor) / LB,
+            "load_impeller_lbf": loads["impeller_end"] / LBF,
+            "load_coupling_lbf": loads["coupling_end"] / LBF,
             "crit_original_rpm": tuple(f0 * 30 / math.pi), "crit_reduced_rpm": tuple(f1 * 30 / math.pi),
             "shift1": 1 - f1[0] / f0[0], "shift2": 1 - f1[1] / f0[1]}
 

@@ -26,8 +26,8 @@ import sys
 
 import numpy as np
 
-LBF = 4.4482216152605
-MIL = 2.54e-5
+from tpjb.reference.units import LBF, MIL, OZ_IN
+
 
 
 def _cmd_orbit(args) -> int:
@@ -193,12 +193,11 @@ def _cmd_startup(args) -> int:
         return 2
     rate = math.copysign(rate, end - start)
     os.makedirs(args.out, exist_ok=True)
-    ozin = 0.0254 * 0.028349523125
-    labels = [f"{a / ozin:g} oz in" for a in amounts]
+    labels = [f"{a / OZ_IN:g} oz in" for a in amounts]
     settle = units.to_si(args.settle, "time", "--settle")
     p_cav = _cavitation_pressure(args)
     jobs = [(args.case, a, station, start, end, rate, args.cells,
-             os.path.join(args.out, f"startup_{args.case}_{a / ozin:g}ozin.npz"), settle,
+             os.path.join(args.out, f"startup_{args.case}_{a / OZ_IN:g}ozin.npz"), settle,
              args.resume, p_cav)
             for a in amounts]
     n_jobs = max(1, min(args.jobs or (os.cpu_count() or 1), len(jobs)))

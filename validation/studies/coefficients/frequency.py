@@ -114,11 +114,11 @@ from tpjb.nonlinear.bearing import Bearing, Pivot
 from tpjb.nonlinear.film import FilmModel
 from tpjb.nonlinear.system import BearingBlock, bearing_forces, pad_derivatives
 from tpjb.reference import cases
+from tpjb.reference.units import INCH
 from tpjb.reference.units import from_si
 from tpjb.validation.plots import coefficients as plots_coefficients
 from tpjb.validation.registry import StudyResult, check, study
 
-INCH = 0.0254
 WHIRL_RATIOS = (0.0, 0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0)
 TD_RATIOS_QUICK = (0.1, 0.25, 0.5, 1.0)
 TD_RATIOS_FULL = (0.1, 0.25, 0.5, 0.75, 1.0, 2.0, 3.0)

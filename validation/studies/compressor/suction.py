@@ -39,16 +39,14 @@ import numpy as np
 from tpjb.linear.machine_statics import solve_machine_statics
 from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.machine_system import MachineSystem
+from tpjb.reference.units import ATM, MIL, OZ_IN, RPM, STANDARD_GRAVITY
 from tpjb.validation.studies.stability.instability_growth import CUTOFF_FACTOR, linear_mode, rightmost_mode, transient_mode
 from tpjb.validation.studies.transient.linear_vs_nonlinear import compressor_compare
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.machine_runs import machine_case, machine_linear_start, steady_run
 
-RPM = math.pi / 30.0
-ATM = 101325.0
-OZ_IN = 0.0254 * 0.028349523125
 CASE = "compressor_original"
-PAD_GRAVITY = 9.80665         # the transient's default pad gravity (MachineSystem)
+PAD_GRAVITY = STANDARD_GRAVITY     # the transient's default pad gravity (MachineSystem)
 
 
 def _tag(p_cav: float) -> str:
@@ -82,7 +80,7 @@ def steady_outcome(p_cav: float, revolutions: int) -> dict:
             "revolutions": float(r.t[-1] * 6300 * RPM / (2 * math.pi)),
             "max_radius_pct": 100 * float(np.max(np.hypot(j[:, 0], j[:, 1]))) / C,
             "unloaded_time_fraction": float(np.mean(np.any(piv <= 0.0, axis=1))),
-            "min_film_mil": float(r.h_min[:, r.pad_slice(b)].min() / 2.54e-5)}
+            "min_film_mil": float(r.h_min[:, r.pad_slice(b)].min() / MIL)}
 
 
 @study("compressor-suction", "original compressor with film suction p_cav < 0: linear vs transient "

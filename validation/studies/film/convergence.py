@@ -22,10 +22,10 @@ import numpy as np
 
 from tpjb.nonlinear.bearing import Bearing, Lubricant
 from tpjb.nonlinear.film import FilmModel
+from tpjb.reference.units import INCH as IN, MIL
 from tpjb.validation.plots import film as plots_film
 from tpjb.validation.registry import StudyResult, check, study
 
-IN, MIL = 0.0254, 2.54e-5
 SPEED = 3600.0 * 2.0 * math.pi / 60.0
 
 

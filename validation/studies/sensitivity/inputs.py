@@ -54,10 +54,10 @@ import numpy as np
 from tpjb.linear import coefficients as co
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.reference import cases
+from tpjb.reference.units import INCH
 from tpjb.validation.plots import sensitivity as plots_sensitivity
 from tpjb.validation.registry import StudyResult, check, study
 
-INCH = 0.0254
 INVARIANCE_TOL = 1e-9
 ZERO_FREQ_TOL = 1e-6
 CELLS_TOL = 0.01

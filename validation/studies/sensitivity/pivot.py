@@ -63,12 +63,12 @@ from tpjb.linear import coefficients as co
 from tpjb.nonlinear import pivot as pv
 from tpjb.nonlinear.bearing import Bearing, Pivot
 from tpjb.reference import cases
+from tpjb.reference.units import INCH
 from tpjb.reference.units import from_si
 from tpjb.validation.studies.coefficients.frequency import pad_film_matrices
 from tpjb.validation.plots import sensitivity as plots_sensitivity
 from tpjb.validation.registry import StudyResult, check, study
 
-INCH = 0.0254
 SERIES_TOL = 1e-5
 ORDER_REL = 1e-6
 RIGID_ORDER_TOL = 0.1

@@ -113,14 +113,12 @@ import time
 
 import numpy as np
 
+from tpjb.reference.units import INCH, LBF, RPM
 from tpjb.validation.plots import stability as plots_stability
 from tpjb.linear.padded_system import BearingModels
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.what_if import cavitation_change, with_bearings
 
-RPM = math.pi / 30.0
-INCH = 0.0254
-LBF_S_IN = 4.4482216152605 / 0.0254       # N s/m per lbf s/in
 RATED_RPM = 6300.0
 N_MODES = 8
 CASES = ("compressor_original", "compressor_reduced", "compressor_alternate")
@@ -494,7 +492,7 @@ def mechanism_rows(models, machine, speed: float, omega: float) -> list[dict]:
     (film + pivot tilt stiffness over tilt damping, journal held; a pad whose tilt relaxes slower
     than the whirl lags it, coeff-frequency study)."""
     rows = []
-    lbf_in = 0.0254 / 4.4482216152605
+    lbf_in = INCH / LBF                  # N/m -> lbf/in and N s/m -> lbf s/in
     for sup, pt, bd, (km, cm), (ks, cs_) in zip(machine.bearings, models.points(speed), models.dofs(speed),
                                                  models.reduced(speed, omega), models.synchronous(speed)):
         if pt is None:
@@ -515,7 +513,7 @@ def mechanism_rows(models, machine, speed: float, omega: float) -> list[dict]:
                 r = float(bd.K[i, i] / (bd.C[i, i] * speed)) if bd.C[i, i] != 0 else math.nan
             rows.append({"part": "mechanism", "bearing": sup.name, "pad": k,
                          "pivot_angle_deg": math.degrees(phi[k]) % 360.0,
-                         "pivot_load_lbf": float(pt.equilibrium.pivot_load[k]) / 4.4482216152605,
+                         "pivot_load_lbf": float(pt.equilibrium.pivot_load[k]) / LBF,
                          "tilt_relaxation_ratio": r})
     return rows
 
@@ -605,7 +603,7 @@ def run(quick: bool = False) -> StudyResult:
                "freq_cpm": md.lam[j].imag / RPM, "logdec": float(md.logdec[j]),
                "whirl": "F" if md.whirl(j) > 0 else "B", "logdec_energy_estimate": dW,
                "logdec_coupling_end": split["coupling_end"], "logdec_impeller_end": split["impeller_end"],
-               "coupling_end_pad_loads_lbf": [round(float(x) / 4.4482216, 1) for x in ce.equilibrium.pivot_load],
+               "coupling_end_pad_loads_lbf": [round(float(x) / LBF, 1) for x in ce.equilibrium.pivot_load],
                "stable": bool(md.logdec[j] > 0), "seconds": time.perf_counter() - tv}
         table.append(row)
         if label == "case default":

@@ -58,19 +58,18 @@ from tpjb.linear.machine_statics import jacobian_modes
 from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_machine
+from tpjb.reference.units import LBF, RPM
 from tpjb.validation.studies.stability.compressor import modes_at, peaks
 from tpjb.validation.plots.stability import instability_growth_figures
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
                                                    machine_equilibrium, machine_system)
 
-RPM = math.pi / 30.0
 CASE = "compressor_original"
 CUTOFF_FACTOR = 80.0          # the model default (machine_system.DEFAULT_CUTOFF_FACTOR)
 START_AMPLITUDE = 1e-4        # of C_b at the journals
 FIT_LIMIT = 2e-3              # of C_b: maxima above this are left out of the fit
 GROWTH_TOLERANCE = Tolerance(rtol=1e-6, h_max_fraction=1.0 / 100.0)
-LBF = 4.4482216152605
 
 
 def linear_mode(machine, speed: float, pad_gravity: float = 0.0) -> complex:

@@ -53,9 +53,9 @@ import time
 
 import numpy as np
 
+from tpjb.reference.units import RPM
 from tpjb.validation.registry import StudyResult, check, study
 
-RPM = math.pi / 30.0
 RATED_RPM = 6300.0
 N_MODES = 8
 TOL = {"exact_rigid_max_rel": 1e-7, "exact_casing_max_rel": 1e-3,

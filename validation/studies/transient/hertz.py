@@ -69,11 +69,9 @@ from tpjb.nonlinear.pivot import (LAW_HERTZ, approach_for_load, contact_radius, 
                                   hertz_coefficient, peak_contact_stress, pivot_force,
                                   pivot_force_and_stiffness, pivot_force_reference)
 from tpjb.reference.hertz_impact import simulate_drop
+from tpjb.reference.units import INCH, LBF, LBF_PER_IN, MIL, PSI
 from tpjb.validation.registry import StudyResult, check, study
 
-INCH = 0.0254                     # m, exact
-MIL = 1e-3 * INCH                 # m
-LBF = 4.4482216152605             # N, exact (avoirdupois pound times standard gravity)
 STEEL_E = 2.07e11                 # Pa, the Pivot default
 STEEL_COEFFICIENT = 2.0 / (3.0 * (1.0 - 0.3**2))   # 0.7326007..., K / (E sqrt R), nu = 0.3
 
@@ -167,7 +165,7 @@ def drop_metrics(quick: bool) -> tuple[dict[str, float], list[dict]]:
     """Worst-case drop-test errors over pad masses, impact speeds and pivots (sphere; full mode adds a
     ball in a 5 % larger socket), and their table rows."""
     k_coef = hertz_coefficient(Pivot())
-    ball = Pivot(kind="ball_socket", radius=0.0254, socket_radius=0.0254 * 1.05)
+    ball = Pivot(kind="ball_socket", radius=INCH, socket_radius=INCH * 1.05)
     k_ball = hertz_coefficient(ball)
     cases = [(2.0, 0.01, 1e-5, k_coef)] if quick else [
         (0.2, 0.001, 1e-6, k_coef), (2.0, 0.01, 1e-5, k_coef), (2.0, 0.3, 1e-5, k_coef),
@@ -206,10 +204,10 @@ def model_claim_metrics() -> tuple[dict[str, float], list[dict]]:
             f = load_lbf * LBF
             rows.append({"test": label, "load_lbf": load_lbf,
                          "approach_mil": approach_for_load(piv, f) / MIL,
-                         "stiffness_lbf_per_in": contact_stiffness(piv, f) / (LBF / INCH),
+                         "stiffness_lbf_per_in": contact_stiffness(piv, f) / LBF_PER_IN,
                          "contact_radius_in": contact_radius(piv, f) / INCH,
                          "contact_radius_over_R1": contact_radius(piv, f) / piv.radius,
-                         "peak_stress_ksi": peak_contact_stress(piv, f) / 6.894757293168361e6})
+                         "peak_stress_ksi": peak_contact_stress(piv, f) / (1e3 * PSI)})
     return m, rows
 
 

@@ -61,11 +61,10 @@ import numpy as np
 
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_orbit
+from tpjb.reference.units import LBF, OZ_IN, RPM
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import bearing_case, static_equilibrium, table1_system
 
-RPM = math.pi / 30.0
-LBF = 4.4482216152605
 
 
 def linear_model(speed: float, case: str = "table1_bearing"):
@@ -154,7 +153,7 @@ def _onset(rows, level, key="vector_err"):
     return math.nan
 
 
-def compressor_compare(speed: float, amount: float = 2 * 0.0254 * 0.028349523125,
+def compressor_compare(speed: float, amount: float = 2 * OZ_IN,
                        case: str = "compressor_alternate", run_time: float = 2.0,
                        cutoff_factor: float = 80.0,
                        cavitation_pressure: float | None = None) -> list[dict]:
@@ -229,10 +228,9 @@ def run(quick: bool = False) -> StudyResult:
     metrics["onset_5pct_amplitude_only_orbit_pct"] = _onset(sweep, 0.05, "amp")
     table = [{"kind": "speeds", **r} for r in rows] + [{"kind": "load sweep 3600 rpm", **r}
                                                         for r in sweep]
-    ozin = 0.0254 * 0.028349523125
-    configs = (("compressor", "compressor_alternate", 2 * ozin,
+    configs = (("compressor", "compressor_alternate", 2 * OZ_IN,
                 (3000, 6300) if quick else (2000, 3000, 4000, 5000, 6300)),
-               ("original", "compressor_original", 1 * ozin,
+               ("original", "compressor_original", 1 * OZ_IN,
                 (3000, 4000) if quick else (2000, 2500, 3000, 3500, 4000)))
     for tag, case, amount, cspeeds in configs:
         run_time = 0.5 if quick else (2.0 if tag == "compressor" else 1.0)

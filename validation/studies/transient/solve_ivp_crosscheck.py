@@ -30,10 +30,10 @@ from scipy.integrate import solve_ivp
 
 from tpjb.nonlinear.integrate import state_scales
 from tpjb.nonlinear.runs import BearingIntegrator, RUN_DONE
+from tpjb.reference.units import LBF
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import static_equilibrium, table1_system
 
-LBF = 4.4482216152605
 
 
 def crosscheck(rotating_lbf: float, revolutions: float) -> dict:

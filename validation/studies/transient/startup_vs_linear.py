@@ -42,13 +42,12 @@ import time
 import numpy as np
 
 from tpjb.nonlinear.results import speed_response
+from tpjb.reference.units import MIL, OZ_IN, RPM
 from tpjb.validation.plots.transient import startup_linear_figures
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.linear.statespace import unbalance_at
 from tpjb.validation.pipeline.machine_runs import machine_case, startup_run
 
-RPM = math.pi / 30.0
-OZ_IN = 0.0254 * 0.028349523125
 CASE = "compressor_alternate"
 UNBALANCE = 1.0 * OZ_IN
 SKIP_TIME = 0.7               # s of free transient left out at the start of a ramp
@@ -101,12 +100,12 @@ def run(quick: bool = False) -> StudyResult:
         metrics[f"peak_rpm_linear_{name}"] = float(grid[np.argmax(lin[:, b])] / RPM)
         metrics[f"peak_rpm_ramp_{name}"] = float(sp1[np.argmax(a1[:, b])] / RPM)
         metrics[f"peak_rpm_half_rate_{name}"] = float(sp2[np.argmax(a2[:, b])] / RPM)
-        metrics[f"linear_peak_mil_{name}"] = ref / 2.54e-5
+        metrics[f"linear_peak_mil_{name}"] = ref / MIL
         for g, l_, x1, x2 in zip(grid[::4], lin[::4, b], A1[::4], A2[::4]):
-            table.append({"bearing": name, "speed_rpm": g / RPM, "linear_mil": l_ / 2.54e-5,
-                          f"ramp_{rate:.0f}_mil": x1 / 2.54e-5,
-                          f"ramp_{rate / 2:.0f}_mil": x2 / 2.54e-5,
-                          "extrapolated_mil": (2 * x2 - x1) / 2.54e-5})
+            table.append({"bearing": name, "speed_rpm": g / RPM, "linear_mil": l_ / MIL,
+                          f"ramp_{rate:.0f}_mil": x1 / MIL,
+                          f"ramp_{rate / 2:.0f}_mil": x2 / MIL,
+                          "extrapolated_mil": (2 * x2 - x1) / MIL})
     metrics["err_rate"] = worst["rate"]
     metrics["err_half_rate"] = worst["half"]
     metrics["err_extrapolated"] = worst["extrapolated"]

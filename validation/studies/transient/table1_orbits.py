@@ -38,10 +38,10 @@ from __future__ import annotations
 import numpy as np
 
 from tpjb.nonlinear.results import orbit_summary
+from tpjb.reference.units import LBF, MIL
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import orbit_from_equilibrium, table1_system
 
-LBF = 4.4482216152605
 PERIODIC_TOL = 1e-4
 
 
@@ -78,7 +78,7 @@ def run(quick: bool = False) -> StudyResult:
         metrics[f"max_radius_pct_{tag}"] = 100 * s["max_radius"]
         metrics[f"half_pp_pct_{tag}"] = 100 * s["half_pp"]
         metrics[f"peak_pivot_lbf_{tag}"] = max(s["peak_pivot_load"]) / LBF
-        metrics[f"min_film_mil_{tag}"] = min(s["min_film"]) / 2.54e-5
+        metrics[f"min_film_mil_{tag}"] = min(s["min_film"]) / MIL
         sizes.append((s["max_radius"], s["half_pp"], max(s["peak_pivot_load"])))
         for k in range(r.n_pads):
             table.append({
@@ -91,7 +91,7 @@ def run(quick: bool = False) -> StudyResult:
                 "rattle_spike_lbf": s["rattle_spike"][k] / LBF,
                 "spike_excess_lbf": s["spike_excess"][k] / LBF,
                 "min_pivot_lbf": s["min_pivot_load"][k] / LBF,
-                "min_film_mil": s["min_film"][k] / 2.54e-5,
+                "min_film_mil": s["min_film"][k] / MIL,
                 "revolutions_run": r.metadata["revolutions"],
                 "wall_s": r.metadata["solver"]["wall_s"]})
     sizes = np.array(sizes)
