@@ -1,4 +1,4 @@
-"""Linearised bearing coefficients: full pad-DOF K, C, M and the reduced frequency-dependent 2x2 (MODEL 1.6).
+"""Linearised bearing coefficients: full pad-DOF K, C, M and the reduced frequency-dependent 2x2.
 
 Full model
 ----------

@@ -1,4 +1,4 @@
-"""Static equilibrium of a journal and its pads under a static load (MODEL.md 1.6).
+"""Static equilibrium of a journal and its pads under a static load.
 
 Equations (`tpjb.linear.bearing_model` for the DOF vector q and the generalised forces Q)
 ---------------------------------------------------------------------------------------

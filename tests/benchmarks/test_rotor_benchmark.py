@@ -1,5 +1,6 @@
-"""Benchmarks (issue 5): modal analysis of a ~40-station rotor <= 50 ms; synchronous unbalance
-response at 200 speeds with constant coefficients <= 2 s, rotor of ~40 stations with 2 bearings,
+"""Benchmarks: modal analysis of a ~40-station rotor <= 50 ms; synchronous unbalance
+response at 200 speeds with constant coefficients <= 2 s (targets: fast enough that a study's
+sweeps, dozens of speeds and critical maps of 41 stiffnesses, take seconds), rotor of ~40 stations with 2 bearings,
 flexible housings and a casing. The rotor is built here (the compressor case is built elsewhere):
 an overhung-compressor-like shaft, 41 stations, 1.2 m, steps from 0.14 to 0.07 m, impeller disk
 at the overhung end, coupling mass at the other.
@@ -70,7 +71,7 @@ def test_modal_analysis_40_stations(benchmark, single_thread_blas):
     m = bench_machine()
     res = benchmark(modes, m.rotor, 2 * np.pi * 5000.0)
     assert res.n_rigid == 4 and res.n_modes > 4
-    assert benchmark.stats.stats.mean <= 0.050   # issue 5 target
+    assert benchmark.stats.stats.mean <= 0.050   # target (module docstring)
 
 
 def test_unbalance_response_200_speeds(benchmark, single_thread_blas):
@@ -79,7 +80,7 @@ def test_unbalance_response_200_speeds(benchmark, single_thread_blas):
     res = benchmark.pedantic(unbalance_response, args=(m, [Unbalance(40, 1e-3)], speeds),
                              rounds=3, iterations=1)
     assert res.relative.shape == (200, 2, 2)
-    assert benchmark.stats.stats.mean <= 2.0     # issue 5 target (default direct method)
+    assert benchmark.stats.stats.mean <= 2.0     # target (module docstring; default direct method)
 
 
 def test_unbalance_response_200_speeds_control(benchmark, single_thread_blas):

@@ -88,7 +88,7 @@ def test_statics_refuse_a_system_with_unbalance():
 def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic():
     """The synchronous start (transient's own Jacobian, one complex solve) against the linear
     pad-DOF unbalance response (separate route: bearing-by-bearing perturbation, full FE rotor):
-    journal amplitudes within 2 % (the issue's linear-vs-nonlinear bound; modal truncation at
+    journal amplitudes within 2 % (the linear-vs-nonlinear study's amplitude tolerance; modal truncation at
     80 x speed holds the journal response to 1 %). Then one revolution of the nonlinear transient
     from it returns to it within 2 % of the orbit size (0.7 oz in keeps the orbit below 1 % of
     C_b, where the nonlinearity is ~1e-3), while a start from rest misses by the orbit size."""

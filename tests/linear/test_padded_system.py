@@ -188,7 +188,7 @@ def test_compressor_bearing_models_pad_dofs_match_reduced_at_rated_speed():
     mach = cases.load("compressor_original").machine
     mod = ps.BearingModels(mach)
     loads = dict(zip([b.name for b in mach.bearings], mod.loads[:, 1] / LBF))
-    assert abs(loads["impeller_end"] + 770) <= 0.03 * 770       # MODEL.md 3: within 3 %
+    assert abs(loads["impeller_end"] + 770) <= 0.03 * 770       # the paper's "about": 3 %, as compressor-reconstruction
     assert abs(loads["coupling_end"] - 145) <= 0.03 * 145
     w = [6300 * math.pi / 30]
     u = [unbalance_at(mach, "impeller", 4.5 * OZ_IN)]

@@ -95,7 +95,8 @@ def test_mass_balance_of_every_full_film_cell(f, p_cav):
     p, act = solve(f, p_cav)
     res, mag, q, leak, sq, _ = balance_terms(f, p)
     # 1e-10 of the row's componentwise scale: a backward-stable tridiagonal solve leaves residuals
-    # of order N eps times it (~1e-14); 1e-10 is the bound.
+    # of order N eps times it (~1e-14); 1e-10 leaves four decades of margin, and a wrong flux term
+    # leaves an O(1) residual.
     assert np.all(np.abs(res[~act]) <= 1e-10 * mag[~act])
     if not np.isfinite(p_cav):
         # whole film: inflow through the edges = side leakage + squeeze (periodic: no edges)

@@ -1,4 +1,4 @@
-"""Hypothesis invariants of the Hertz pivot law and of a pad impacting its pivot (issue 2).
+"""Hypothesis invariants of the Hertz pivot law and of a pad impacting its pivot.
 
 Tolerances: the law invariants compare quantities a few correctly rounded float64 operations apart,
 so they hold to ~10 eps; 1e-12 relative leaves a wide margin (eps = 2.2e-16). The drop test

@@ -252,13 +252,13 @@ def test_hertz_relations_are_consistent():
 
 
 def test_hertz_steel_coefficient_and_separation():
-    # identical steel bodies, nu = 0.3: (4/3) E* = (4/3) E / (2 (1 - nu^2)) = 0.7326 E (MODEL.md 1.3)
+    # identical steel bodies, nu = 0.3: (4/3) E* = (4/3) E / (2 (1 - nu^2)) = 0.7326 E (the 0.732 of Armentrout 2022, Eq. 4)
     es = an.effective_modulus(E_STEEL, NU, E_STEEL, NU)
     f = an.hertz_force(1e-6, e_star=es, radius=0.0254)
     assert f / (E_STEEL * math.sqrt(0.0254) * 1e-9) == pytest.approx(0.732, abs=1e-3)
     assert an.hertz_force(-1e-6, e_star=es, radius=0.0254) == 0.0
     assert an.hertz_stiffness(0.0, e_star=es, radius=0.0254) == 0.0
-    # MODEL.md 1.3: a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf (R = 1 in: the
+    # the design estimate: a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf (R = 1 in: the
     # figure fits a 1-in radius, 1.27 mil; a 1-in diameter would give 1.60 mil)
     d = an.hertz_approach(4448.22, e_star=es, radius=0.0254)
     assert d / 2.54e-5 == pytest.approx(1.3, abs=0.15)

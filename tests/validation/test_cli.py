@@ -1,4 +1,4 @@
-"""The `tpjb` command line: `cases`, `validate` (table, JSON schema of the issue, exit codes)."""
+"""The `tpjb` command line: `cases`, `validate` (table, the JSON schema of `StudyResult.to_dict`, exit codes)."""
 
 import json
 

@@ -9,7 +9,7 @@ def test_hertz_study_quick_passes():
     assert r.passed, r.message
     for name, tol in r.tolerances.items():
         assert abs(r.metrics[name]) <= tol, name
-    # the MODEL 1.3 claim is judged (not only reported), and the drop test actually ran
+    # the 1-in sphere deflection estimate is judged (not only reported), and the drop test actually ran
     assert "model_deflection_error_mil" in r.tolerances and "restitution_error" in r.tolerances
     assert any(row["test"] == "drop" for row in r.table)
     assert r.seconds < 30.0  # "quick" means seconds; 30 s is generous for a shared 2-core machine

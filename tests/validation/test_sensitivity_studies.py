@@ -45,8 +45,8 @@ def test_pivot_sensitivity_passes_with_its_checks(pivot):
     assert {"rigid", "default", "sphere R=1 in"} <= labels
 
 
-def test_one_inch_sphere_deflects_as_model_brief_says(pivot):
-    # MODEL 1.3: a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf. The row reports
+def test_one_inch_sphere_deflects_about_1p3_mil_at_1000_lbf(pivot):
+    # The design estimate: a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf. The row reports
     # the approach at the loaded pad's own load; Hertz a ~ f^(2/3) carries it to 1000 lbf
     # (independent of the study: only the law's exponent). 10 % band: "about".
     row = next(r for r in pivot.table if r["pivot"] == "sphere R=1 in")
@@ -68,7 +68,7 @@ def test_cavitation_sensitivity_passes_with_its_checks(cavitation):
 
 
 def test_suction_pulls_unloaded_pads_inward_during_whirl(cavitation):
-    # MODEL 1.1: suction is the mechanism that pulls pads off their pivots. At the whirl instant the
+    # Armentrout 2022: suction is the mechanism that pulls pads off their pivots. At the whirl instant the
     # unloaded pads' film load must fall as p_cav falls (exact, LCP comparison principle) and be
     # negative (pulling) once suction is allowed: the Reynolds film (p >= 0) cannot pull.
     m = cavitation.metrics

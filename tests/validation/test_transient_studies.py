@@ -44,7 +44,7 @@ def test_table1_orbits_grow_with_load_and_report_every_pad():
 
 def test_linear_vs_nonlinear_quick_reports_onsets():
     r = quick("linear-vs-nonlinear")
-    # the small orbits are below the 5 % of clearance, and the nonlinearity onset is
+    # the small orbits stay below 5 % of clearance (the regime the study is for), and the nonlinearity onset is
     # found inside the swept loads (5 % difference before the 20 % one)
     assert r.metrics["orbit_pct_max"] < 5.0
     assert 0 < r.metrics["onset_5pct_orbit_pct"] < r.metrics["onset_20pct_orbit_pct"]

@@ -75,6 +75,8 @@ TARGET_LOAD_LBF = {"impeller_end": 770.0, "coupling_end": -145.0}  # signed down
 TARGET_SHIFT = (0.21, 0.27)
 STIFFNESS_1987_LBF_IN = {"impeller_end": 450_000.0, "coupling_end": 350_000.0}
 SPAN_IN = 17.5
+CASING_TIE = (f"{PAPER} (compressor description): the casing is tied to ground at each end by "
+              "5.0e6 lbf/in in parallel with 1000 lbf s/in")
 
 
 @dataclass(frozen=True)
@@ -221,7 +223,7 @@ def raw_case(layout: Layout, variant: str) -> dict:
     imp_why = (f"reconstructed: mass from the statics (625 lbm, 770/-145 lbf); inertia from a "
                f"disk+cover model of the 39.5 in impeller ({shape.blades} blades, eye "
                f"{shape.eye_diameter} in, backplate {shape.t_hub}-{shape.t_tip} in, cover "
-               f"{shape.t_cover} in, hub {shape.hub_od} in x {shape.hub_length} in; fit_compressor."
+               f"{shape.t_cover} in, hub {shape.hub_od} in x {shape.hub_length} in; compressor_fit."
                f"ImpellerShape), radii of gyration kept when scaled to the mass")
     m_c = layout.m_c
     dt, ds = layout.thrust_collar_diameter, layout.seal_coupling_diameter
@@ -299,7 +301,7 @@ def raw_case(layout: Layout, variant: str) -> dict:
                 {"name": "coupling", "station": "coupling",
                  "mass": _q(m_c, "lb", "reconstructed: coupling hub and half spacer lumped at "
                             "their common centre of mass, 12 in from the coupling-bearing centre "
-                            "(the plausibility bound of fit_compressor.fit); the mass follows from "
+                            "(the plausibility bound of compressor_fit.fit); the mass follows from "
                             "the statics with the impeller overhang at its 15 in bound"),
                  "polar_inertia": _q(0.5 * m_c * r_c**2, "lb*in**2",
                                      "reconstructed: solid disk of 7 in outer diameter"),
@@ -314,7 +316,7 @@ def raw_case(layout: Layout, variant: str) -> dict:
         },
         "supports": {},
         "casing": {
-            "mass": {"value": "50000 lb", "source": f"{PAPER} (MODEL.md section 3): about 50,000 lbm"},
+            "mass": {"value": "50000 lb", "source": f"{PAPER} (compressor description): about 50,000 lbm"},
             "inertia": _q(cas_i, "lb*in**2", f"reconstructed: uniform body {cas_len:.4g} in long "
                           "and 70 in in diameter, m (L^2/12 + R^2/4)"),
             "z_cg": _q(cas_cg, "in", "reconstructed: 60 % of the casing length towards the "
@@ -322,23 +324,23 @@ def raw_case(layout: Layout, variant: str) -> dict:
             "supports": [
                 {"z": _q(cas_a, "in", "reconstructed: coupling-end casing foot, 6 in outboard of "
                          "the coupling bearing"),
-                 "stiffness": {"value": "5.0e6 lbf/in", "source": f"{PAPER} (MODEL.md section 3)"},
-                 "damping": {"value": "1000 lbf*s/in", "source": f"{PAPER} (MODEL.md section 3)"}},
+                 "stiffness": {"value": "5.0e6 lbf/in", "source": CASING_TIE},
+                 "damping": {"value": "1000 lbf*s/in", "source": CASING_TIE}},
                 {"z": _q(cas_b, "in", "reconstructed: impeller-end (volute) casing foot, 10 in "
                          "beyond the impeller"),
-                 "stiffness": {"value": "5.0e6 lbf/in", "source": f"{PAPER} (MODEL.md section 3)"},
-                 "damping": {"value": "1000 lbf*s/in", "source": f"{PAPER} (MODEL.md section 3)"}},
+                 "stiffness": {"value": "5.0e6 lbf/in", "source": CASING_TIE},
+                 "damping": {"value": "1000 lbf*s/in", "source": CASING_TIE}},
             ],
         },
         "operating": {
             "rated_speed": {"value": "6300 rpm", "source": f"{PAPER}, Table 2"},
-            "startup_start": {"value": "500 rpm", "source": f"{PAPER} (MODEL.md section 3)"},
-            "startup_end": {"value": "6930 rpm", "source": f"{PAPER} (MODEL.md section 3): about "
+            "startup_start": {"value": "500 rpm", "source": f"{PAPER} (startup studies)"},
+            "startup_end": {"value": "6930 rpm", "source": f"{PAPER} (startup studies): about "
                             "10 % above 6300 rpm"},
             "unbalance": [
                 {"name": "startup", "station": "impeller",
                  "amounts": {"value": ["5 oz*in", "10 oz*in", "15 oz*in", "20 oz*in"],
-                             "source": f"{PAPER} (MODEL.md section 3): startup ramps"}},
+                             "source": f"{PAPER} (startup studies): startup ramps"}},
                 {"name": "steady", "station": "impeller",
                  "amounts": {"value": ["20 oz*in"], "source": f"{PAPER}: steady 6300 rpm runs"}},
                 {"name": "linear_1987", "station": "impeller",

@@ -5,9 +5,9 @@
   the bound is finite-difference noise: 1e-6. Both for the Table-1 (Hertz) pivots and rigid ones.
 * ``cross_k_rigid`` and ``cross_c_rigid``: max(|Kxy|, |Kyx|) / min(Kxx, Kyy) and the same for C at
   synchronous whirl with rigid pivots under the Table-1 static load (1000 lbf down): tilting pads
-  on centred pivots carry no moment, so the cross-coupling is small; bound 1 % (the issue's
-  criterion, also the usual engineering statement that centred-pivot tilting pads are free of
-  destabilising cross-coupling to within a few per cent of the direct terms).
+  on centred pivots carry no moment, so the cross-coupling is small; bound 1 %, the tight end of the
+  usual engineering statement that centred-pivot tilting pads are free of destabilising
+  cross-coupling to within a few per cent of the direct terms (measured 0.1-0.4 %).
 * ``cross_k_rigid_zero_load``: the same at zero load (1 %).
 """
 

@@ -17,8 +17,10 @@ Computed from the case files through the project's models:
 Targets and tolerances
 * weight 625 lbm, tolerance 0.5 lbm: the published figure's last digit (the fit closes it exactly;
   the case files round masses to 0.01 lbm);
-* static loads 770 lbf and -145 lbf, tolerance 3 % of each (issue 5);
-* first-critical shift 21 %, tolerance 3 percentage points (issue 5: "about 21 %");
+* static loads 770 lbf and -145 lbf, tolerance 3 % of each: the source gives them as approximate
+  ("about"), and 3 % of each load (3 points of each shift, below) is the reading of "about" used
+  here; the fit closes the weight and the impeller-end load exactly;
+* first-critical shift 21 %, tolerance 3 percentage points (the source: "about 21 %");
 * second-critical shift 27 %, tolerance 3 percentage points: the published value is rounded
   ("about 27 %") to the same precision as the first, and the design-space search
   (`fit_compressor.search`) shows 27 % is physically reachable, so the same reading tolerance is

@@ -10,13 +10,14 @@ eps in {0.2, 0.5, 0.8}, steady, aligned journal, cavitation bound p_cav = 0 (gau
   moment about the pivot = 0), so the comparison is that of a free tilting pad: radial load and tilt.
 
 Metrics: load ratio (1-D load / 2-D load) per case, named `plain_load_ratio_LD{L/D}_e{eps}` and
-`pad_load_ratio_...`; the issue's headline metrics `load_ratio_LD0.5_e0.5` and `load_ratio_LD1.0_e0.8`
+`pad_load_ratio_...`; the headline metrics `load_ratio_LD0.5_e0.5` and `load_ratio_LD1.0_e0.8`
 (plain journal); attitude-angle differences (plain) and equilibrium-tilt ratios (pad).
 
 Tolerances, and why
 -------------------
 The 1-D model is not a discretisation of the 2-D problem but a one-term axial approximation
-(MODEL.md 1.1): it is exact in the short limit and exact in load in the long limit, and in between
+(p = P(theta) (1 - 4 z^2 / L^2), `tpjb.nonlinear.film`): it is exact in the short limit and exact in
+load in the long limit (study `film-limits`), and in between
 it constrains the axial shape, which makes the film stiffer -- it overpredicts load, increasingly
 with L/D and eps. So the tolerance is an accuracy specification, not a numerical error bound. It is
 set against the uncertainty of the inputs the user feeds the model, which the film error must not

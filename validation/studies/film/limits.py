@@ -1,4 +1,4 @@
-"""Study `film-limits`: the 1-D film in its two closed-form limits (MODEL.md 1.1).
+"""Study `film-limits`: the 1-D film in its two closed-form limits.
 
 * Short limit, L/D = 0.01, cavitation bound p_cav = 0: the 1-D model of a plain 360-degree journal
   against Ocvirk's short-bearing force with the pi-film (half-Sommerfeld) condition. In the short
@@ -9,9 +9,12 @@
   (2L/3) P equals Sommerfeld's exactly in the limit.
 
 Metrics: `ocvirk_rel_error` and `sommerfeld_rel_error`, the largest relative vector error
-|F_1D - F_ref| / |F_ref| over eps in {0.2, 0.5, 0.8}. Tolerance 0.5 % each (the issue's bound); the
-residual (L/D)^2 terms (1e-4) and the discretisation error at 400 cells (second order, about 1e-5
-of the force, see film-convergence) sit well below it.
+|F_1D - F_ref| / |F_ref| over eps in {0.2, 0.5, 0.8}. Tolerance 0.5 % each: the residual (L/D)^2
+terms (1e-4) and the discretisation error at 400 cells (second order, about 1e-5 of the force, see
+film-convergence) sit well below it, while a wrong term of the cell balance does not (without the
+axial-leakage term the short-limit force is the long-bearing one, orders of magnitude above
+Ocvirk's; without the 2/3 factor of the parabolic profile on the pressure flow the long-limit load
+is a third low).
 (The long limit is taken without cavitation on purpose: an ungrooved 360-degree film whose side
 leakage vanishes has no pressure datum, so with p_cav = 0 the whole field simply floats up until it
 is non-negative and carries the full-Sommerfeld force again; a Swift-Stieber comparison needs a

@@ -10,7 +10,9 @@ first four frequencies by 0.03-0.25 %, so the FE model must approach the EB form
 
 Metrics and tolerances
 * max relative error of the first 4 free-free and 4 pinned-pinned Timoshenko frequencies at
-  n = 40 elements: <= 0.5 % (the issue's target at a reasonable element count);
+  n = 40 elements: <= 0.5 % (an accuracy target at a practical mesh: 0.5 % is 12 rpm at the
+  compressor's 2450 rpm first critical, below the uncertainty of its reconstructed rotor; the O(h^2)
+  error at 40 elements, about 0.1 %, sits inside it);
 * the same against Euler-Bernoulli for the slender beam: <= 0.5 % (the physical EB/Timoshenko
   difference of up to 0.25 % is inside this budget);
 * observed order of convergence p from the log-log slope of the error of the 2nd free-free mode

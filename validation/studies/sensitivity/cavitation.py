@@ -1,4 +1,4 @@
-"""Study `cavitation-sensitivity`: the cavitation pressure p_cav and the Table-1 bearing (MODEL.md 1.1).
+"""Study `cavitation-sensitivity`: the cavitation pressure p_cav and the Table-1 bearing.
 
 p_cav = 0 (Swift-Stieber, the case default), -0.1, -0.3, -1 bar and -inf (no cavitation): the
 static equilibrium, synchronous coefficients, and the pivot loads of the unloaded pads (those facing

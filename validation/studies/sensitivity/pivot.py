@@ -1,12 +1,14 @@
 """Study `pivot-sensitivity`: how the pivot (rigid, ball-in-socket, sphere on flat, flexure) changes a bearing.
 
-MODEL.md 1.3: "pivot geometry dominates the results ... show the sensitivity". For the Table-1
+Why: a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf (study `hertz`), a third of
+the 4-mil Table-1 clearance, so the pivot is a soft spring in series with the film, and the paper
+does not give its pivot geometry; a close-conforming ball-in-socket is many times stiffer. For the Table-1
 bearing (3600 rpm, 1000 lbf down) and the four compressor bearings (original and alternate, impeller
 and coupling end, 6300 rpm, 770 lbf down / 145 lbf up) the study computes, for each pivot variant,
 the synchronous reduced Kxx, Kyy, Cxx, Cyy, the zero-frequency (static) Kxx(0), Kyy(0), eccentricity,
 minimum film, and for the most loaded pad its pivot approach, pivot contact stiffness and peak Hertz
 stress. Variants: rigid; the case-file default (ball in socket, socket/ball - 1 = 2 %); a steel
-sphere of 0.5, 1 (MODEL 1.3's example, about 1.3 mil at 1000 lbf) and 2 in radius on a flat;
+sphere of 0.5, 1 (the 1.3-mil-at-1000-lbf example) and 2 in radius on a flat;
 ball-in-socket with socket/ball - 1 = 0.5, 1, 2, 5 % (ball radius of the case file); linear
 flexures from 1e8 to 1e13 N/m. Headline: the change of Kyy (and Kxx) from the default to the 1-in
 sphere on a flat, in % (positive = softer).

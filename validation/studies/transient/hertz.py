@@ -42,7 +42,9 @@ phases are integrated with scipy's DOP853 at rtol = 1e-12 and atol = 1e-14 of th
 * ``contact_time_error``: contact duration vs the closed form t_c = (4/5) B(2/5, 1/2) a_max / v0
   = 2.9432 a_max / v0 (B the Beta function); tolerance 1e-9.
 
-MODEL.md 1.3 claim: "a 1-in steel sphere on a flat deflects about 1.3 mil at 1000 lbf".
+The design estimate behind the pivot's weight in this model: "a 1-in steel sphere on a flat
+deflects about 1.3 mil at 1000 lbf", a third of a 4-mil clearance, so the pivot is a soft spring in
+series with the film (study `pivot-sensitivity`). The metric names keep "model" for that estimate.
 * ``model_deflection_1in_radius_mil`` (reported) is the approach of a sphere of *radius* 1 in,
   steel on steel (E = 2.07e11 Pa, nu = 0.3), at 1000 lbf: 1.274 mil. ``model_deflection_error_mil``
   = |1.274 - 1.3| is held to 0.05 mil, half a unit of the claim's last digit (two significant
@@ -53,7 +55,7 @@ MODEL.md 1.3 claim: "a 1-in steel sphere on a flat deflects about 1.3 mil at 100
 The table lists approach, contact stiffness, contact radius and peak stress at Table-1-like pivot
 loads (the loaded pad of the 1000 lbf LBP static load, 1000 lbf / (2 cos 45 deg) = 707 lbf, and
 1000-4000 lbf), for the 1-in sphere on a flat and for a 1-in ball in a 1 % larger socket (the
-close-conforming alternative of MODEL 1.3), for reporting. The socket's contact radius reaches
+close-conforming alternative to the sphere on a flat), for reporting. The socket's contact radius reaches
 0.15-0.26 R1 at these loads: beyond Hertz's small-contact assumption (b << R1), so its numbers are
 indicative only (conformal contact needs a non-Hertzian model for accuracy).
 """
@@ -188,7 +190,7 @@ def drop_metrics(quick: bool) -> tuple[dict[str, float], list[dict]]:
 
 
 def model_claim_metrics() -> tuple[dict[str, float], list[dict]]:
-    """MODEL 1.3 deflection claim and the pivot table at Table-1-like loads (default pivot)."""
+    """The 1-in sphere deflection estimate and the pivot table at Table-1-like loads."""
     steel = dict(modulus=STEEL_E, housing_modulus=STEEL_E, poisson=0.3, housing_poisson=0.3)
     by_radius = Pivot(radius=1.0 * INCH, **steel)
     by_diameter = Pivot(radius=0.5 * INCH, **steel)
@@ -211,7 +213,7 @@ def model_claim_metrics() -> tuple[dict[str, float], list[dict]]:
     return m, rows
 
 
-@study("hertz", "Hertz pivot law invariants, pad drop restitution/energy, MODEL 1.3 deflection claim")
+@study("hertz", "Hertz pivot law invariants, pad drop restitution/energy, 1-in sphere deflection estimate")
 def run(quick: bool = False) -> StudyResult:
     metrics = law_metrics(n=40 if quick else 400)
     drop, drop_rows = drop_metrics(quick)

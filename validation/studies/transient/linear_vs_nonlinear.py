@@ -17,11 +17,16 @@ Same bearing, same laws, two routes (Table-1 bearing, rigid journal of its case 
   a periodic orbit), and the mean position (bin 0).
 
 Judged, at five speeds (1800 ... 5400 rpm) with the rotating load set so that the linear orbit's
-largest half-axis is 2 % of C_b (below the issue's 5 %):
-* ``amp_err_max``: max over speeds and x/y of |A_nl / A_lin - 1|: tolerance 0.02 (the issue's 2 %);
-* ``phase_err_max_deg``: max phase difference [deg]: tolerance 2 deg (the issue's);
+largest half-axis is 2 % of C_b (a small orbit: the onset measured below puts a 5 % difference
+at about 10 % C_b, so at 2 % the nonlinear part is expected near 1 %):
+* ``amp_err_max``: max over speeds and x/y of |A_nl / A_lin - 1|: tolerance 0.02, twice the
+  expected nonlinear part; a wrong linear term (pad inertia, pivot stiffness, film damping) moves
+  the response by far more;
+* ``phase_err_max_deg``: max phase difference [deg]: tolerance 2 deg (0.035 rad, a complex
+  difference of the same size as the amplitude tolerance);
 * ``mean_err_max``: max |mean journal position - linear static equilibrium| / C_b: tolerance 0.01
-  (the issue's 1 %; the transient also carries the pads' weight, which shifts it by ~3e-4 C_b);
+  (the transient also carries the pads' weight, which shifts it by ~3e-4 C_b, and the rectified
+  film force of a 2 % orbit, second order, by ~4e-4 C_b);
 * ``ss_vs_direct``: python-control response vs the direct complex solve: tolerance 1e-9.
 Reported: growing the rotating load at 3600 rpm, the orbit size (largest half-axis of the transient
 orbit, % C_b) at which the two differ by 5 % and by 20 % (``onset_5pct_orbit_pct``,

@@ -7,7 +7,9 @@ the same static equilibrium for the same number of revolutions, at the default t
 halved one, and the last revolution is compared:
 
 * ``orbit_change_<F>`` = |r_max(h/2) / r_max(h) - 1| (largest journal radius) and
-  ``halfpp_change_<F>`` (largest half peak-to-peak excursion): tolerance 0.005 (the issue's 0.5 %);
+  ``halfpp_change_<F>`` (largest half peak-to-peak excursion): tolerance 0.005 (the orbit studies
+  report orbit sizes and pivot loads to about three figures; a result that moves by less than 0.5 %
+  when the step is halved is converged at that precision; the measured changes are ~1e-5);
 * ``pivot_change_<F>`` = |P_max(h/2) / P_max(h) - 1|, peak pivot load over all pads (includes the
   rattle spikes at closure): tolerance 0.005;
 * ``spike_change_<F>`` = the largest |S_k(h/2) / S_k(h) - 1| over the pads with a rattle spike S_k
