@@ -1,9 +1,12 @@
 """The validation-study contract: one function per study, returning a `StudyResult`.
 
-A study module in `tpjb.validation` registers its function with `@study(name, summary)`. The
-function takes `quick: bool` (a fast version for the default test run and `tpjb validate --quick`)
-and returns a StudyResult. `passed` must be decided by comparing every metric against its
-tolerance inside the study, and the reasons for each tolerance stated in the study's docstring.
+A study module below `tpjb.validation.studies` registers its function with
+`@study(name, summary, plot=None)`. The function takes `quick: bool` (a fast version for the default
+test run and `tpjb validate --quick`) and returns a StudyResult. `passed` must be decided by
+comparing every metric against its tolerance inside the study (`check`), and the reasons for each
+tolerance stated in the study's docstring. `available()` imports every module below `studies/`
+(and nothing else) and lists what registered; `run_study` runs one, turning a crash into a failed
+result with status "error".
 """
 
 from __future__ import annotations
@@ -16,6 +19,9 @@ import traceback
 from dataclasses import dataclass, field
 from typing import Callable
 
+STATUSES = ("passed", "failed", "error")
+
+
 @dataclass
 class StudyResult:
     """Outcome of one validation study.
@@ -24,7 +30,9 @@ class StudyResult:
     is held to: |metric - target| <= tolerance, with targets: name -> target value (absent: 0, i.e.
     the metric is an error); a metric without a tolerance is reported, not judged. table: rows
     (dicts) for the report; figures: paths of saved plots; message: a one-line verdict or failure
-    reason.
+    reason; status: "passed", "failed" (a metric outside its tolerance) or "error" (the study
+    raised; message holds the traceback), derived from `passed` unless given; seconds: wall time.
+    `to_dict()` is the JSON form (`tpjb validate --json`).
     """
 
     name: str
@@ -36,6 +44,13 @@ class StudyResult:
     message: str = ""
     seconds: float = 0.0
     targets: dict[str, float] = field(default_factory=dict)
+    status: str = ""
+
+    def __post_init__(self):
+        if not self.status:
+            self.status = "passed" if self.passed else "failed"
+        if self.status not in STATUSES:
+            raise ValueError(f"status {self.status!r} is not one of {STATUSES}")
 
     def to_dict(self) -> dict:
         """Plain JSON types; non-finite numbers (a rigid pivot's infinite stiffness, a NaN metric
@@ -116,7 +131,7 @@ def run_study(name: str, quick: bool = False) -> StudyResult:
     try:
         result = studies[name].func(quick=quick)
     except Exception as exc:  # a crash is an honest FAIL, reported with its reason
-        result = StudyResult(name=name, passed=False,
+        result = StudyResult(name=name, passed=False, status="error",
                              message=f"error: {type(exc).__name__}: {exc}\n{traceback.format_exc()}")
     result.seconds = time.perf_counter() - t0
     return result

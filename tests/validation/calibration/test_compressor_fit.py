@@ -1,8 +1,9 @@
-"""Compressor reconstruction (fit_compressor) and the two compressor studies.
+"""The compressor calibration (`tpjb.validation.calibration.compressor_fit`): layout, statics,
+impeller inertia model, fit and the case files it writes.
 
-Independent routes: statics by the hand lever rule over element and disk weights; a thin uniform
-annulus for the impeller inertia model; the committed case files against the text the fit's layout
-generates; the studies' own metric/tolerance verdicts.
+Independent routes: statics by the hand lever rule over element and disk weights
+(`tpjb.reference.analytic_rotor.simple_support_loads`); a thin uniform annulus for the impeller
+inertia model; the committed case files against the text the fit's layout generates.
 """
 
 import math
@@ -17,8 +18,6 @@ from tpjb.reference import cases
 from tpjb.reference.analytic_rotor import simple_support_loads
 from tpjb.reference.units import LB, LBF
 from tpjb.validation.calibration import compressor_fit as fc
-from tpjb.validation.registry import run_study
-
 
 
 @pytest.mark.parametrize("name", ["compressor_original", "compressor_reduced"])
@@ -65,27 +64,6 @@ def test_toml_writer_round_trips(tmp_path):
     for p in paths:
         doc = tomllib.loads(Path(p).read_text())
         assert doc == fc.raw_case(fc.FITTED, doc["case"]["name"].split("_", 1)[1])
-
-
-def _judge(result):
-    for k, tol in result.tolerances.items():
-        assert abs(result.metrics[k] - result.targets.get(k, 0.0)) <= tol, k
-
-
-def test_compressor_reconstruction_quick_passes():
-    r = run_study("compressor-reconstruction", quick=True)
-    assert r.passed, r.message
-    _judge(r)
-    # the second-critical shift is within its reading tolerance of the published 27 %
-    assert abs(r.metrics["shift2_pct"] - 27.0) <= 3.0
-
-
-def test_compressor_linear_1987_quick_passes():
-    r = run_study("compressor-linear-1987", quick=True)
-    assert r.passed, r.message
-    _judge(r)
-    for side in ("impeller", "coupling"):
-        assert math.isfinite(r.metrics[f"change_{side}_6300_pct"])
 
 
 def test_criticals_are_mesh_converged():
