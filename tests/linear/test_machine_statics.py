@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from tpjb.linear.machine_statics import jacobian_modes, position_rows, solve_machine_statics
+from tpjb.linear.statespace import unbalance_at
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
-from tpjb.linear.statespace import unbalance_at
 from tpjb.reference.units import OZ_IN, RPM, STANDARD_GRAVITY
 from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
                                                    machine_linear_start, machine_system)

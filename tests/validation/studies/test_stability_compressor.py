@@ -5,8 +5,8 @@ import math
 
 import pytest
 
-from tpjb.validation.studies.stability.compressor import sensitivity_variants
 from tpjb.validation.registry import run_study
+from tpjb.validation.studies.stability.compressor import sensitivity_variants
 
 EXPECTED = ("case default", "pivot: rigid", "pivot: 1-in-radius sphere on flat",
             "pivot: stiffer socket R2/R1=1.005", "pivot: softer socket R2/R1=1.10",

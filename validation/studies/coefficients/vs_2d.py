@@ -25,8 +25,8 @@ import numpy as np
 
 from tpjb.linear import coefficients as co
 from tpjb.linear.bearing_model import BearingForceModel
-from tpjb.reference.reynolds2d_film import Reynolds2DFilm
 from tpjb.reference import cases
+from tpjb.reference.reynolds2d_film import Reynolds2DFilm
 from tpjb.validation.registry import StudyResult, check, study
 
 COEFF_TOL = 0.20

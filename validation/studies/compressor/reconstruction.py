@@ -1,6 +1,6 @@
 """Study `compressor-reconstruction`: the reconstructed overhung compressor rotor (case files
-compressor_original / compressor_reduced, built by `tpjb.validation.calibration.compressor_fit`) against the
-published numbers of Armentrout 2022 (Tables 2 and 3, and the 1987 linear study).
+compressor_original / compressor_reduced, built by `tpjb.validation.calibration.compressor_fit`)
+against the published numbers of Armentrout 2022 (Tables 2 and 3, and the 1987 linear study).
 
 Computed from the case files through the project's models:
 * rotating weight: `tpjb.nonlinear.rotor.rotor_mass` of the original rotor;
@@ -23,7 +23,7 @@ Targets and tolerances
 * first-critical shift 21 %, tolerance 3 percentage points (the source: "about 21 %");
 * second-critical shift 27 %, tolerance 3 percentage points: the published value is rounded
   ("about 27 %") to the same precision as the first, and the design-space search
-  (`fit_compressor.search`) shows 27 % is physically reachable, so the same reading tolerance is
+  (`compressor_fit.search`) shows 27 % is physically reachable, so the same reading tolerance is
   meaningful (not a widened one). The search also shows what it costs: the second shift needs a
   long coupling-end overhang (12 in to the coupling centre of mass with an outboard thrust collar)
   and, through the statics, a 15 in impeller overhang; a compact coupling end (7.5 in, 25-40 lbm) gives
@@ -91,7 +91,7 @@ def reconstruction_metrics(original, reduced) -> dict:
 
 def tradeoff_rows() -> list[dict]:
     """Second-critical shift vs coupling overhang and mass at a 21 % first shift (a slice of
-    `fit_compressor.search`, reduced part next to the coupling journal)."""
+    `compressor_fit.search`, reduced part next to the coupling journal)."""
     rows = []
     for r in fc.search(a_c_values=(7.5, 9.0, 10.5, 12.0), m_c_values=(25.0, 40.0),
                        positions=(0.0,), verbose=False):

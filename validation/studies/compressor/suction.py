@@ -40,10 +40,10 @@ from tpjb.linear.machine_statics import solve_machine_statics
 from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.reference.units import ATM, MIL, OZ_IN, RPM, STANDARD_GRAVITY
+from tpjb.validation.pipeline.machine_runs import machine_case, machine_linear_start, steady_run
+from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.studies.stability.instability_growth import CUTOFF_FACTOR, linear_mode, rightmost_mode, transient_mode
 from tpjb.validation.studies.transient.linear_vs_nonlinear import compressor_compare
-from tpjb.validation.registry import StudyResult, check, study
-from tpjb.validation.pipeline.machine_runs import machine_case, machine_linear_start, steady_run
 
 CASE = "compressor_original"
 PAD_GRAVITY = STANDARD_GRAVITY     # the transient's default pad gravity (MachineSystem)

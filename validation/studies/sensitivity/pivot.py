@@ -67,9 +67,9 @@ from tpjb.nonlinear.bearing import Bearing, Pivot
 from tpjb.reference import cases
 from tpjb.reference.units import INCH
 from tpjb.reference.units import from_si
-from tpjb.validation.studies.coefficients.frequency import pad_film_matrices
 from tpjb.validation.plots import sensitivity as plots_sensitivity
 from tpjb.validation.registry import StudyResult, check, study
+from tpjb.validation.studies.coefficients.frequency import pad_film_matrices
 
 SERIES_TOL = 1e-5
 ORDER_REL = 1e-6

@@ -15,7 +15,7 @@ Three routes to the least-stable eigenvalue lambda = sigma + j omega at speed Om
 
 1. linear: the linear model with pad DOFs (`tpjb.linear.padded_system`: each bearing's static
    equilibrium and its K, C by perturbation, full FE rotor matrices, casing), the mode of
-   smallest log decrement (`compressor_stability.modes_at`);
+   smallest log decrement (`padded_modes.modes_at`);
 2. jacobian: the transient's own equations (`tpjb.nonlinear.machine_system`, modal rotor cut at
    80 x Omega, the model default) at their own static equilibrium (Newton,
    `tpjb.linear.machine_statics`), eigenvalues of the structured Jacobian dy'/dy; the rightmost
@@ -59,11 +59,11 @@ from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_machine
 from tpjb.reference.units import LBF, RPM
-from tpjb.validation.studies.stability.compressor import modes_at, peaks
-from tpjb.validation.plots.stability import instability_growth_figures
-from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
                                                    machine_equilibrium, machine_system)
+from tpjb.validation.plots.stability import instability_growth_figures
+from tpjb.validation.registry import StudyResult, check, study
+from tpjb.validation.studies.stability.padded_modes import modes_at, peaks
 
 CASE = "compressor_original"
 CUTOFF_FACTOR = 80.0          # the model default (machine_system.DEFAULT_CUTOFF_FACTOR)

@@ -67,8 +67,8 @@ import numpy as np
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.runs import run_orbit
 from tpjb.reference.units import LBF, OZ_IN, RPM
-from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import bearing_case, static_equilibrium, table1_system
+from tpjb.validation.registry import StudyResult, check, study
 
 
 

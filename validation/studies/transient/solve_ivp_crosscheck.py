@@ -31,8 +31,8 @@ from scipy.integrate import solve_ivp
 from tpjb.nonlinear.integrate import state_scales
 from tpjb.nonlinear.runs import BearingIntegrator, RUN_DONE
 from tpjb.reference.units import LBF
-from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import static_equilibrium, table1_system
+from tpjb.validation.registry import StudyResult, check, study
 
 
 

@@ -41,12 +41,12 @@ import time
 
 import numpy as np
 
+from tpjb.linear.statespace import unbalance_at
 from tpjb.nonlinear.results import speed_response
 from tpjb.reference.units import MIL, OZ_IN, RPM
+from tpjb.validation.pipeline.machine_runs import machine_case, startup_run
 from tpjb.validation.plots.transient import startup_linear_figures
 from tpjb.validation.registry import StudyResult, check, study
-from tpjb.linear.statespace import unbalance_at
-from tpjb.validation.pipeline.machine_runs import machine_case, startup_run
 
 CASE = "compressor_alternate"
 UNBALANCE = 1.0 * OZ_IN

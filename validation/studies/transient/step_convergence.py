@@ -35,8 +35,8 @@ from tpjb.nonlinear.integrate import Tolerance
 from tpjb.nonlinear.results import orbit_summary
 from tpjb.nonlinear.runs import run_orbit
 from tpjb.reference.units import LBF
-from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import static_equilibrium, table1_system
+from tpjb.validation.registry import StudyResult, check, study
 
 RK4_REAL_LIMIT = 2.785  # |h lambda| limit of classical RK4 on the negative real axis
 

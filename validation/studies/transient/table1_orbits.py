@@ -39,8 +39,8 @@ import numpy as np
 
 from tpjb.nonlinear.results import orbit_summary
 from tpjb.reference.units import LBF, MIL
-from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.pipeline.bearing_runs import orbit_from_equilibrium, table1_system
+from tpjb.validation.registry import StudyResult, check, study
 
 PERIODIC_TOL = 1e-4
 
