@@ -4,8 +4,10 @@
 |-------------------|-----|
 | `reynolds2d`      | 2-D finite-volume Reynolds solver (pad and plain journal), exact cavitation LCP |
 | `analytic`        | closed forms: Ocvirk short bearing, Sommerfeld/Gumbel/Swift-Stieber long bearing, Hertz |
-| `analytic_rotor`  | beam frequencies (Euler-Bernoulli, Timoshenko), overhung-disk whirl, Jeffcott response |
-| `units`           | pint at the boundary: text with units -> SI floats (SSU via ASTM D2161) |
+| `analytic_rotor`  | beam frequencies (Euler-Bernoulli, Timoshenko), overhung-disk whirl, Jeffcott response, lever-rule statics |
+| `hertz_impact`    | undamped Hertz impact of a pad on its pivot: closed-form contact time, and the pad equation integrated through one impact |
+| `reynolds2d_film` | the 2-D reference behind the film-backend contract of `tpjb.linear.bearing_model` (same equilibrium and coefficient code on it) |
+| `units`           | pint at the boundary: text with units -> SI floats (SSU via ASTM D2161); the unit constants |
 | `cases`           | TOML case files with cited values, and their checked loader (`cases.load`, `cases.available`) |
 
 May read types and errors from `tpjb.nonlinear`; nothing else of ours.

@@ -1,6 +1,8 @@
-"""Film backends that live outside the fast model: the 2-D Reynolds reference behind the
-backend contract of `tpjb.linear.bearing_model` (evaluate / details), so that the same
-equilibrium and coefficient code runs on it (study `coeff-vs-2d`)."""
+"""The 2-D Reynolds reference (`reynolds2d`) behind the film-backend contract of
+`tpjb.linear.bearing_model` (evaluate / details), so that the same equilibrium and coefficient code
+runs on the fast 1-D film and on this reference (study `coeff-vs-2d`). The contract is duck-typed:
+this module imports nothing of tpjb.linear. Output layout and status codes: those of
+`tpjb.nonlinear.film` (OUT_*, STATUS_*)."""
 
 from __future__ import annotations
 

@@ -1,1 +1,16 @@
-"""(module table follows in a later step)"""
+"""tpjb.validation.plots -- the figures of the studies and the commands.
+
+Plotting never computes: a figure function takes a result object (a study's StudyResult, a
+transient result, a linear response) and quantities already computed from it, and draws them.
+Every figure is written by `figure.save` (atomic: temporary file, then `os.replace`).
+
+| module         | figures |
+|----------------|---------|
+| `figure`       | matplotlib on the Agg backend, `new_figure`, the one figure writer `save` |
+| `film`         | studies `film-2d`, `film-convergence` |
+| `coefficients` | `tpjb coefficients` (K, C, minimum film vs speed); study `coeff-frequency` |
+| `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
+| `transient`    | `tpjb orbit`, `simulate`, `startup`; study `startup-vs-linear` |
+| `stability`    | studies `compressor-stability`, `instability-growth` |
+| `sensitivity`  | studies `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
+"""
