@@ -31,8 +31,10 @@ class StudyResult:
     the metric is an error); a metric without a tolerance is reported, not judged. table: rows
     (dicts) for the report; figures: paths of saved plots; message: a one-line verdict or failure
     reason; status: "passed", "failed" (a metric outside its tolerance) or "error" (the study
-    raised; message holds the traceback), derived from `passed` unless given; seconds: wall time.
-    `to_dict()` is the JSON form (`tpjb validate --json`).
+    raised; message holds the traceback), derived from `passed` unless given; seconds: wall time;
+    data: the study's own typed result (a dataclass of the study module) that its figures are drawn
+    from, None for studies whose figures read `table`. `to_dict()` is the JSON form (`tpjb validate
+    --json`); `data` is not part of it (the table carries the same numbers).
     """
 
     name: str
@@ -45,6 +47,7 @@ class StudyResult:
     seconds: float = 0.0
     targets: dict[str, float] = field(default_factory=dict)
     status: str = ""
+    data: object = field(default=None, repr=False, compare=False)
 
     def __post_init__(self):
         if not self.status:

@@ -4,7 +4,8 @@
         (1) least-stable log decrement and frequency vs speed per configuration; (2) the 6300 rpm
         sensitivity of the least-stable log decrement (horizontal bars, baseline line, zero line);
         (3) the per-element / per-pad log-decrement contributions of the baseline least-stable mode.
-    instability_growth_figures(result, directory) -> [path]      registered plot of `instability-growth`:
+    instability_growth_figures(result, directory) -> [path]      registered plot of `instability-growth`
+        (from its `GrowthRecord`, `result.data`):
         top, the free whirl's growth (maxima of the coupling-end journal, log scale) against the
         routes' exponential e^(sigma t); bottom, the largest journal radius per revolution (% of
         C_b) while the whirl grows on to where the run ends.
@@ -91,34 +92,29 @@ def instability_growth_figures(result, directory) -> list[str]:
     """Write the figure into `directory`; returns its path in a list."""
     plt = pyplot()
 
-    rows = result.table
-    speed = 6300.0
-    peaks = [r for r in rows if r["part"] == "growth peaks" and r["speed_rpm"] == speed]
-    modes = {r["route"]: r for r in rows if r["part"] == "modes" and r["speed_rpm"] == speed}
-    out = [r for r in rows if r["part"] == "outcome"]
+    g = result.data                                  # instability_growth.GrowthRecord
+    speed = g.speed_rpm
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7.5, 7.0))
-    if peaks:
-        t = [r["t_s"] for r in peaks]
-        a1.semilogy(t, [r["peak_pct_C"] for r in peaks], "ko", label="transient: journal maxima")
+    if g.peak_times:
+        t = g.peak_times
+        a1.semilogy(t, g.peak_pct, "ko", label="transient: journal maxima")
         for route, style in (("linear", "r-"), ("jacobian", "b--")):
-            if route in modes:
-                s = modes[route]["sigma_1_s"]
-                a1.semilogy(t, [peaks[0]["peak_pct_C"] * math.exp(s * (x - t[0])) for x in t], style,
-                            label=f"{route}: sigma = {s:.3f} 1/s, {modes[route]['freq_cpm']:.0f} cpm")
+            if route in g.routes:
+                s, cpm = g.routes[route]
+                a1.semilogy(t, [g.peak_pct[0] * math.exp(s * (x - t[0])) for x in t], style,
+                            label=f"{route}: sigma = {s:.3f} 1/s, {cpm:.0f} cpm")
         a1.set_xlabel("time [s]")
         a1.set_ylabel("coupling-end journal y, maxima [% C_b]")
         a1.set_title(f"compressor_original, {speed:.0f} rpm: free growth of the least-stable mode")
         a1.legend(fontsize=8)
         a1.grid(True, which="both", alpha=0.3)
-    if out:
-        revs = [r["revolution"] for r in out]
-        for key, color in (("max_radius_pct_coupling_end", "tab:red"),
-                           ("max_radius_pct_impeller_end", "tab:blue")):
-            a2.plot(revs, [r[key] for r in out], color=color,
-                    label=key.replace("max_radius_pct_", ""))
+    if g.revolutions:
+        for name, color in (("coupling_end", "tab:red"), ("impeller_end", "tab:blue")):
+            if name in g.max_radius_pct:
+                a2.plot(g.revolutions, g.max_radius_pct[name], color=color, label=name)
         a2.set_xlabel("revolution after the fit window")
         a2.set_ylabel("largest journal radius [% C_b]")
-        a2.set_title(textwrap.fill(result.message.split("; ", 1)[-1], 110), fontsize=7)
+        a2.set_title(textwrap.fill(g.outcome, 110), fontsize=7)
         a2.legend(fontsize=8)
         a2.grid(True, alpha=0.3)
     return [save(fig, Path(directory) / "instability_growth.png", dpi=120)]

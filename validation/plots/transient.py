@@ -12,6 +12,7 @@ objects; matplotlib, Agg backend). Each returns the path written (`figure.save`)
         curves: {label: (MachineResult, [speed_response(result, b) per bearing])}
         (`tpjb.nonlinear.results.speed_response`, computed by the caller)
     startup_linear_figures(result, directory)              registered plot of `startup-vs-linear`
+                                                           (from its `RampCurves`, `result.data`)
     run_title(result) -> str                               case and film cavitation pressure(s)
 """
 
@@ -183,16 +184,13 @@ def startup_linear_figures(result, directory) -> list[str]:
     """Write the figure into `directory`; returns its path in a list."""
     plt = pyplot()
 
-    rows = result.table
-    names = sorted({r["bearing"] for r in rows})
+    c = result.data                                  # startup_vs_linear.RampCurves
+    names = sorted(c.curves)
     fig, axes = plt.subplots(len(names), 1, figsize=(7.5, 3.2 * len(names)), squeeze=False)
+    styles = {"linear": "k-", "extrapolated": "g:"}
     for ax, name in zip(axes[:, 0], names):
-        sel = [r for r in rows if r["bearing"] == name]
-        sp = [r["speed_rpm"] for r in sel]
-        keys = [k for k in sel[0] if k.endswith("_mil")]
-        styles = {"linear_mil": "k-", "extrapolated_mil": "g:"}
-        for k in keys:
-            ax.plot(sp, [r[k] for r in sel], styles.get(k, "--"), label=k.replace("_mil", ""))
+        for label, values in c.curves[name].items():
+            ax.plot(c.speed_rpm[name], values, styles.get(label, "--"), label=label)
         ax.set_title(f"{name}: ramp response vs linear (1 oz in, alternate bearings)", fontsize=9)
         ax.set_xlabel("speed [rpm]")
         ax.set_ylabel("half pk-pk [mil]")

@@ -17,6 +17,7 @@ moves discretely with N, which adds an O(dtheta^2)-sized oscillation but no firs
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -46,6 +47,17 @@ def radial_force(cells: int, p_cav: float) -> float:
     return float(FilmModel(b).evaluate(SPEED, journal, pads).radial_force[0])
 
 
+@dataclass(frozen=True)
+class Convergence:
+    """The study's result for its figure: cells per pad (n,), relative radial-force errors (n,)
+    with the cavitation bound off and at p_cav = 0, and the fitted order (bound off)."""
+
+    cells: tuple[int, ...]
+    rel_error: np.ndarray
+    rel_error_cavitated: np.ndarray
+    observed_order: float
+
+
 def observed_order(p_cav: float, cells=(16, 32, 64, 128, 256), reference_cells: int = 4096):
     ref = radial_force(reference_cells, p_cav)
     errors = np.array([abs(radial_force(n, p_cav) - ref) / abs(ref) for n in cells])
@@ -69,5 +81,6 @@ def run(quick: bool = False) -> StudyResult:
     if order_cav < 1.5:
         passed = False
         message += f"; observed_order_cavitated = {order_cav:.3f} < 1.5"
+    data = Convergence(tuple(cells), errors, errors_cav, order)
     return StudyResult("film-convergence", passed, metrics, tolerances, rows, targets=targets,
-                       message=f"{message}; reference {ref:.6g} N at 4096 cells")
+                       message=f"{message}; reference {ref:.6g} N at 4096 cells", data=data)

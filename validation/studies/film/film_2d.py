@@ -34,6 +34,7 @@ tilt to 15 % like the load. The 2-D grid error (second order, measured in tests/
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
@@ -56,6 +57,24 @@ CLEARANCE = 1.016e-4
 VISCOSITY = 0.02068
 SPEED = 3600.0 * 2.0 * math.pi / 60.0
 DISPLACEMENT_ANGLE = -0.5 * math.pi + math.radians(34.0)
+
+
+@dataclass(frozen=True)
+class FilmComparison:
+    """The study's result for its figure: rows (dicts of `plain_case` / `pad_case`, config "plain"
+    or "pad") regrouped as load ratios, and the load tolerance."""
+
+    ld: dict            # (config, eps) -> L/D values (ascending)
+    load_ratio: dict    # (config, eps) -> 1-D / 2-D load at those L/D
+    load_tolerance: float
+
+    @classmethod
+    def from_rows(cls, rows, load_tolerance: float) -> "FilmComparison":
+        ld, ratio = {}, {}
+        for r in sorted(rows, key=lambda r: (r["config"], r["eps"], r["L/D"])):
+            ld.setdefault((r["config"], r["eps"]), []).append(r["L/D"])
+            ratio.setdefault((r["config"], r["eps"]), []).append(r["load_ratio"])
+        return cls(ld, ratio, load_tolerance)
 
 
 def _plain(ld: float, cells: int) -> Bearing:
@@ -170,4 +189,4 @@ def run(quick: bool = False) -> StudyResult:
     message = (f"{message}; largest load error {worst[0] * 100:.1f} % ({worst[1]}), "
                f"1-D cells {cells}, 2-D grid {grid} x {_even(grid * 2 // 5)}")
     return StudyResult("film-2d", passed, metrics, tolerances, rows, message=message,
-                       targets=targets)
+                       targets=targets, data=FilmComparison.from_rows(rows, LOAD_TOL))

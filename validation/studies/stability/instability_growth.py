@@ -51,6 +51,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -70,6 +71,22 @@ CUTOFF_FACTOR = 80.0          # the model default (machine_system.DEFAULT_CUTOFF
 START_AMPLITUDE = 1e-4        # of C_b at the journals
 FIT_LIMIT = 2e-3              # of C_b: maxima above this are left out of the fit
 GROWTH_TOLERANCE = Tolerance(rtol=1e-6, h_max_fraction=1.0 / 100.0)
+
+
+@dataclass
+class GrowthRecord:
+    """The study's result for its figure, at `speed_rpm`: the transient's coupling-end journal
+    maxima (times [s], % of C_b), each route's (sigma [1/s], frequency [cpm]), and where the free
+    whirl ended: per revolution after the fit window the largest journal radius [% C_b] per
+    bearing, and the outcome text."""
+
+    speed_rpm: float
+    peak_times: list = field(default_factory=list)
+    peak_pct: list = field(default_factory=list)
+    routes: dict = field(default_factory=dict)
+    revolutions: list = field(default_factory=list)
+    max_radius_pct: dict = field(default_factory=dict)
+    outcome: str = ""
 
 
 def linear_mode(machine, speed: float, pad_gravity: float = 0.0) -> complex:
@@ -176,6 +193,7 @@ def run(quick: bool = False) -> StudyResult:
     machine = machine_case(CASE).machine
     speeds = (6300.0,) if quick else (5000.0, 6300.0)
     metrics, tolerances, table = {}, {}, []
+    record = GrowthRecord(6300.0)
     for rpm in speeds:
         w = rpm * RPM
         tag = f"{rpm:.0f}"
@@ -202,8 +220,15 @@ def run(quick: bool = False) -> StudyResult:
                            f"transient_vs_jacobian_omega_rel_{tag}": 5e-4})
         table += [{"part": "growth peaks", "speed_rpm": rpm, "t_s": t, "peak_pct_C": 100 * p}
                   for t, p in g["peaks"]]
-        if rpm == 6300.0:
+        if rpm == record.speed_rpm:
+            record.peak_times = [t for t, _ in g["peaks"]]
+            record.peak_pct = [100 * p for _, p in g["peaks"]]
+            record.routes = {"linear": (lam1.real, lam1.imag * 60 / (2 * math.pi)),
+                             "jacobian": (lam2.real, lam2.imag * 60 / (2 * math.pi))}
             out = whirl_outcome(ms, g["end_state"], w, t_max=2.0)
+            record.revolutions = [row["revolution"] for row in out["rows"]]
+            record.max_radius_pct = {b.name: [row[f"max_radius_pct_{b.name}"] for row in out["rows"]]
+                                     for b in ms.machine.bearings}
             table += [{**row, "speed_rpm": rpm} for row in out["rows"]]
             metrics["outcome_stopped"] = float(out["status"] == "stopped")
             metrics["outcome_time_s"] = out["t_end"]
@@ -211,6 +236,7 @@ def run(quick: bool = False) -> StudyResult:
                 metrics[f"outcome_max_radius_pct_{b.name}"] = rmax
             outcome = f"{out['status']} {out['t_end']:.3f} s after the fit window" + (
                 f" ({out['message']})" if out["message"] else "")
+            record.outcome = f"free whirl at 6300 rpm: {outcome}"
     if not quick:
         metrics["onset_rpm_linear"] = _onset(lambda w: linear_mode(machine, w),
                                              3000 * RPM, 5000 * RPM, 7) / RPM
@@ -219,4 +245,4 @@ def run(quick: bool = False) -> StudyResult:
     metrics["seconds"] = time.perf_counter() - t0
     passed, msg = check(metrics, tolerances)
     return StudyResult("instability-growth", passed, metrics, tolerances, table,
-                       message=f"{msg}; free whirl at 6300 rpm: {outcome}")
+                       message=f"{msg}; free whirl at 6300 rpm: {outcome}", data=record)

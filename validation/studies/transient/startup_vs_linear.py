@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -52,6 +53,16 @@ CASE = "compressor_alternate"
 UNBALANCE = 1.0 * OZ_IN
 SKIP_TIME = 0.7               # s of free transient left out at the start of a ramp
 CUTOFF_FACTOR = 80.0
+
+
+@dataclass(frozen=True)
+class RampCurves:
+    """The study's result for its figure, per bearing (every 4th point of the common grid):
+    speed_rpm {bearing: (n,)}, and curves {bearing: {label: (n,) half pk-pk [mil]}} with the labels
+    "linear", "ramp_<rate>", "ramp_<rate/2>" and "extrapolated" (2 A_half - A_rate)."""
+
+    speed_rpm: dict
+    curves: dict
 
 
 def ramp_response(start_rpm: float, end_rpm: float, rate_rpm_s: float, cells: int | None):
@@ -86,6 +97,7 @@ def run(quick: bool = False) -> StudyResult:
     grid = np.linspace(max(sp1[0], sp2[0]), min(sp1[-1], sp2[-1]), 41 if quick else 81)
     lin = linear_response(grid)
     metrics, table = {}, []
+    speed_rpm, curves = {}, {}
     worst = {"rate": 0.0, "half": 0.0, "extrapolated": 0.0}
     for b, name in enumerate(names):
         A1 = np.interp(grid, sp1, a1[:, b])
@@ -106,6 +118,10 @@ def run(quick: bool = False) -> StudyResult:
                           f"ramp_{rate:.0f}_mil": x1 / MIL,
                           f"ramp_{rate / 2:.0f}_mil": x2 / MIL,
                           "extrapolated_mil": (2 * x2 - x1) / MIL})
+        speed_rpm[name] = grid[::4] / RPM
+        curves[name] = {"linear": lin[::4, b] / MIL, f"ramp_{rate:.0f}": A1[::4] / MIL,
+                        f"ramp_{rate / 2:.0f}": A2[::4] / MIL,
+                        "extrapolated": (2 * A2[::4] - A1[::4]) / MIL}
     metrics["err_rate"] = worst["rate"]
     metrics["err_half_rate"] = worst["half"]
     metrics["err_extrapolated"] = worst["extrapolated"]
@@ -115,5 +131,6 @@ def run(quick: bool = False) -> StudyResult:
     targets = {"rate_order": 1.0}
     passed, msg = check(metrics, tolerances, targets)
     return StudyResult("startup-vs-linear", passed, metrics, tolerances, table, targets=targets,
+                       data=RampCurves(speed_rpm, curves),
                        message=f"{msg}; ramp lag at {rate:.0f} rpm/s: {100 * worst['rate']:.2f} % "
                                f"of the linear peak")
