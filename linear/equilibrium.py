@@ -557,6 +557,11 @@ def _as_load(load) -> np.ndarray:
 
 
 CAVITATION_STEPS = (0.0, 0.25, 0.5, 0.75)     # fractions of p_cav for the suction continuation
+# Continuation to an unbounded film (p_cav = -inf): finite bounds a decade apart [Pa, gauge]. Each
+# lets the film pull harder than the one before; once no cell of the solution reaches the bound,
+# the bounded and the unbounded problems have the same solution, so the last step is the start of
+# the unbounded solve (film pressures of the reference bearings stay within +-1e7 Pa).
+UNBOUNDED_STEPS = (0.0, -1e4, -1e5, -1e6, -1e7)
 
 
 def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,
@@ -575,9 +580,10 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
     own weight (`tpjb.linear.bearing_model`, W_r,k; default 0 = off; a given `system` carries its
     own). Raises InputError for bad input and EquilibriumError when no equilibrium is found.
 
-    Film suction (finite p_cav < 0) without a start: if the direct solve fails, continuation in
+    Film suction (p_cav < 0) without a start: if the direct solve fails, continuation in
     the cavitation pressure, p_cav x (0, 0.25, 0.5, 0.75, 1), each step warm-started from the one
-    before (`CAVITATION_STEPS`). A cold start is hard there because a pad pulled by suction lifts
+    before (`CAVITATION_STEPS`); for an unbounded film (p_cav = -inf) through the finite bounds
+    `UNBOUNDED_STEPS`, then -inf. A cold start is hard there because a pad pulled by suction lifts
     off its pivot and floats, an equilibrium Newton cannot find from a seated pad; the p_cav = 0
     solution is a seated one next to it. The intermediate steps use `film_backend` (a given
     `system` only for the last one: they only provide its start).
@@ -588,15 +594,16 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
         return _solve_equilibrium(bearing, speed, load, system=system, start=start, **kwargs)
     except EquilibriumError:
         p_cav = bearing.lubricant.cavitation_pressure if isinstance(bearing, Bearing) else 0.0
-        if not (start is None and math.isfinite(p_cav) and p_cav < 0):
+        if not (start is None and p_cav < 0):
             raise
+    steps = tuple(f * p_cav for f in CAVITATION_STEPS) if math.isfinite(p_cav) else UNBOUNDED_STEPS
     q = None
-    for f in CAVITATION_STEPS:
-        lub = dataclasses.replace(bearing.lubricant, cavitation_pressure=f * p_cav)
+    for p in steps:
+        lub = dataclasses.replace(bearing.lubricant, cavitation_pressure=p)
         step = dataclasses.replace(bearing, lubricant=lub)
         q = _solve_equilibrium(step, speed, load, start=q, **kwargs).q
     res = _solve_equilibrium(bearing, speed, load, system=system, start=q, **kwargs)
-    return dataclasses.replace(res, continuation_steps=res.continuation_steps + len(CAVITATION_STEPS))
+    return dataclasses.replace(res, continuation_steps=res.continuation_steps + len(steps))
 
 
 def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None,

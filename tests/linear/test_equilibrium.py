@@ -120,6 +120,37 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
 
 
+def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds():
+    """The same coupling end with no cavitation bound (p_cav = -inf, film tension unlimited): a
+    cold Newton start fails like the suction case, the continuation through the finite bounds
+    `UNBOUNDED_STEPS` finds it. Checked as above (load, moments, pivots to 1e-9 of the load), and
+    against its own premise: the film's lowest pressure lies above the last finite bound, so the
+    bounded problem at that bound has the same solution (solving it from the unbounded result
+    moves no DOF by more than 1e-9 of the clearance)."""
+    bc = cases.load("compressor_original_bearings")
+    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-math.inf)
+    b = dataclasses.replace(bc.bearings["coupling_end"], lubricant=lub)
+    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
+    with pytest.raises(eqm.EquilibriumError):
+        eqm._solve_equilibrium(b, speed, w)
+    r = eqm.solve_equilibrium(b, speed, w)
+    assert r.continuation_steps >= len(eqm.UNBOUNDED_STEPS)
+    wn = np.linalg.norm(w)
+    assert r.load_residual <= 1e-9 * wn
+    sysm = BearingSystem(b)
+    out, status = sysm.film(speed, r.q)
+    assert status == film.STATUS_OK
+    f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
+    np.testing.assert_allclose(out[:, film.OUT_FR], f_piv, rtol=0, atol=1e-9 * wn)
+    assert np.max(np.abs(out[:, film.OUT_M])) <= 1e-9 * wn * sysm.arm
+    assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
+    last = eqm.UNBOUNDED_STEPS[-1]
+    assert np.min(sysm.backend.model.pressure) > last
+    bounded = dataclasses.replace(b, lubricant=dataclasses.replace(lub, cavitation_pressure=last))
+    rb = eqm.solve_equilibrium(bounded, speed, w, start=r.q)
+    assert np.max(np.abs(rb.q - r.q) / BearingSystem(bounded).scale) <= 1e-9
+
+
 def test_no_equilibrium_is_a_clear_error():
     with pytest.raises(eqm.EquilibriumError, match=r"'example'.*3600 rpm.*-2e\+07") as info:
         eqm.solve_equilibrium(B, SPEED, (0.0, -2e7))
