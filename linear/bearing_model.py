@@ -77,7 +77,7 @@ class CompiledFilm:
         m = self.model
         self.n_pads = m.n_pads
         self._args = (m.stations, m.dtheta, m.R, m.L, m.arm, m.mu)
-        self._tail = (m.p_cav, m.periodic)
+        self._tail = (m.p_cav, m.periodic, m.flow_factor, m.leak_factor)
 
     def evaluate(self, U: float, journal: np.ndarray, pads: np.ndarray):
         m = self.model

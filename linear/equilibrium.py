@@ -395,7 +395,7 @@ def _unloaded(sysm: BearingSystem, speed: float, q: np.ndarray, w_s: float, tol:
     """
     n = sysm.n_pads
     res = np.zeros(n, dtype=bool)
-    if sysm.bearing.lubricant.cavitation_pressure != 0.0 or not np.any(sysm.delta_index >= 0):
+    if sysm.bearing.film_cavitation_pressure != 0.0 or not np.any(sysm.delta_index >= 0):
         return res
     out, status = sysm.film(speed, q)
     if status == film.STATUS_CONTACT:
@@ -587,7 +587,7 @@ def solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=None
     try:
         return _solve_equilibrium(bearing, speed, load, system=system, start=start, **kwargs)
     except EquilibriumError:
-        p_cav = bearing.lubricant.cavitation_pressure if isinstance(bearing, Bearing) else 0.0
+        p_cav = bearing.film_cavitation_pressure if isinstance(bearing, Bearing) else 0.0
         if not (start is None and math.isfinite(p_cav) and p_cav < 0):
             raise
     q = None

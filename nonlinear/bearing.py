@@ -11,7 +11,7 @@ Frame and sign conventions (used by every module of tpjb)
 * Pad k has its pivot at angle `phi_k`. Its degrees of freedom are the radial translation `xi_k`
   along e_r(phi_k) (outward positive, i.e. towards the housing; measured relative to the housing) and
   the tilt `delta_k` about the pivot contact point (counter-clockwise positive).
-* Film thickness (Lund's pad-assembly expression, MODEL.md section 1.2):
+* Film thickness (Lund's pad-assembly expression for a pad pivoted on the housing):
 
       h = C_p - (C_p - C_b) cos(theta - phi_k) + xi_k cos(theta - phi_k)
           - x_j cos(theta) - y_j sin(theta) - (R + t) delta_k sin(theta - phi_k) + taper(theta)
@@ -130,6 +130,58 @@ class Taper:
         _require(self.depth >= 0.0 and math.isfinite(self.depth), "depth", self.depth, "a depth >= 0 m")
 
 
+FILM_MODELS = ("parabolic", "literal")
+CAVITATION_MODELS = ("bounded", "none")
+PAD_INERTIA_MODELS = ("contact", "literal")
+
+
+@dataclass(frozen=True)
+class ModelOptions:
+    """Which form of three model laws a bearing uses: the derived one (default) or the one printed
+    in Armentrout 2022 read literally. The default of every option is the physically derived model.
+
+    film: "parabolic" (default) -- the circumferential cell balance integrated over the pad length
+    with the parabolic axial profile p = P(theta) (1 - 4 z^2/L^2): the circumferential flow carries
+    the factor 2/3 of that integral and the side leakage 8 h^3 P / (12 mu L^2) enters every cell
+    (`tpjb.nonlinear.film` derives both), so a short pad tends to the Ocvirk pressure.
+    "literal" -- the cell balance of Armentrout 2022 Eqs. 5-7 as printed: written per unit axial
+    length, circumferential pressure flow (P_{i-1} - P_i) H_i^3 / (12 mu dL), Couette flow
+    U/2 (H_r - H_i) and squeeze dL dH_i/dt in one tridiagonal system, with neither the 2/3 factor
+    nor an axial-leakage term. P is then the long-bearing (infinitely long) pressure for any L;
+    the parabolic profile only scales the load, (2/3) L int P ds. Since nothing leaks out of the
+    sides, it overpredicts the load of a finite pad, the more so the shorter the pad.
+
+    cavitation: "bounded" (default) -- pressures bounded below by the lubricant's cavitation
+    pressure, the exact complementarity solution of the film system; "none" -- the tridiagonal
+    solve alone (Armentrout 2022 states no cavitation treatment): the film carries unlimited
+    tension, whatever `Lubricant.cavitation_pressure` says (`Bearing.film_cavitation_pressure`).
+
+    pad_inertia: "contact" (default) -- I_eff = I_cm + M_pad d^2, d the distance from the pad's
+    centre of mass to the pivot contact point, about which the pad tilts; "literal" -- Armentrout
+    2022 Eq. 1, I_cm + M_pad (pivot offset)^2, with "pivot offset" read as the circumferential arc
+    between the centre of mass and the pivot (`tpjb.nonlinear.pad` gives the reading and why).
+
+    The pivot law of Armentrout 2022 Eq. 4, Hertz sphere on flat 0.732 E sqrt(R) (X_P - X_H)^1.5
+    (identical steel bodies, nu = 0.3), is not an option here: it is `Pivot(kind="sphere")`.
+    """
+
+    film: str = "parabolic"
+    cavitation: str = "bounded"
+    pad_inertia: str = "contact"
+
+    def __post_init__(self):
+        for name, allowed in (("film", FILM_MODELS), ("cavitation", CAVITATION_MODELS),
+                              ("pad_inertia", PAD_INERTIA_MODELS)):
+            v = getattr(self, name)
+            _require(isinstance(v, str) and v in allowed, f"model.{name}", v,
+                     f"one of {', '.join(repr(a) for a in allowed)}")
+
+    @property
+    def is_default(self) -> bool:
+        """True when every option is the derived model's."""
+        return self == ModelOptions()
+
+
 BEARING_KINDS = ("tilting", "fixed", "plain")
 
 
@@ -153,6 +205,7 @@ class Bearing:
     with the journal centred and the pad seated on its pivot (`tilt_stop_angles`); None (the
     default) = no stop. Must be below that edge's untilted film. The stop law (a stiff, damped,
     one-sided rotational spring) is in `tpjb.nonlinear.system`.
+    model: `ModelOptions` (film, cavitation and pad-inertia laws; default: the derived model).
     """
 
     name: str
@@ -177,10 +230,16 @@ class Bearing:
     trailing_taper: Taper = field(default_factory=Taper)
     cells: int = 40
     pad_stop_film: float | None = None
+    model: ModelOptions = field(default_factory=ModelOptions)
 
     def __post_init__(self):
+        _require(isinstance(self.model, ModelOptions), "model", self.model,
+                 "a tpjb.nonlinear.bearing.ModelOptions")
         _require(self.kind in BEARING_KINDS, "kind", self.kind, f"one of {BEARING_KINDS}")
         if self.kind == "plain":
+            _require(self.model.film != "literal", "model.film", self.model.film,
+                     "'parabolic' for a plain (360 degree) bearing: without side leakage a film "
+                     "with no pad edges has no pressure reference (singular system)")
             _require(self.n_pads == 1, "n_pads", self.n_pads, "1 for a plain (360 degree) bearing")
             _require(abs(self.pad_arc - 2 * math.pi) < 1e-12, "pad_arc", self.pad_arc,
                      "2 pi (360 degrees) for a plain bearing")
@@ -228,6 +287,14 @@ class Bearing:
     def radius(self) -> float:
         """Journal radius R [m]."""
         return 0.5 * self.diameter
+
+    @property
+    def film_cavitation_pressure(self) -> float:
+        """The cavitation pressure the film solves with [Pa, gauge]: the lubricant's, or -inf
+        (no bound) when `model.cavitation` is "none"."""
+        if self.model.cavitation == "none":
+            return -math.inf
+        return float(self.lubricant.cavitation_pressure)
 
     @property
     def pad_clearance(self) -> float:

@@ -1,7 +1,7 @@
 """One-dimensional pad film: finite-volume Reynolds with a parabolic axial profile and exact cavitation.
 
-Physics (MODEL.md sections 1.1-1.2)
------------------------------------
+Physics
+-------
 Isoviscous, incompressible, laminar Reynolds equation on the developed pad surface, s = R theta
 circumferential and z axial (|z| <= L/2), journal surface speed U = rotation * Omega * R:
 
@@ -19,6 +19,23 @@ The second term is the side leakage (both sides: 2 * h^3/(12 mu) |dp/dz|_{z=L/2}
 * L -> inf: the leakage vanishes and (1) is the long-bearing equation for (2/3) P, so P is 3/2 of
   the Sommerfeld pressure and the load, int p dz = (2L/3) P, equals Sommerfeld's load L p_somm.
 
+Both coefficients of (1) that come from the axial integration are kernel parameters: the
+circumferential-flow factor c_q (2/3 above) and the leakage factor c_l (1 above):
+
+    c_q d/ds( h^3/(12 mu) dP/ds ) - c_l 8 h^3 P / (12 mu L^2) = (U/2) dh/ds + dh/dt.        (1')
+
+Film model option (`tpjb.nonlinear.bearing.ModelOptions.film`, `film_coefficients`):
+* "parabolic" (default): (c_q, c_l) = (2/3, 1), equation (1).
+* "literal": (c_q, c_l) = (1, 0), the cell balance of Armentrout 2022 Eqs. 5-7 as printed. Written
+  per unit axial length, its face flow is (P_{i-1} - P_i) H_i^3 / (12 mu dL) + U H_i / 2 and its
+  cell balance adds the squeeze dL dH_i/dt; no axial-leakage term and no 2/3 factor appear. Then
+  (1') is the long-bearing Reynolds equation itself, P is the long-bearing (Sommerfeld, or with the
+  cavitation bound Swift-Stieber) pressure whatever L is, and the parabolic profile enters only
+  through the load, int p dz = (2L/3) P: the literal load is 2/3 of the long-bearing load per unit
+  length times L, independent of L/D. With the leakage left out it overpredicts the load of a
+  finite pad, and more the shorter the pad (as L/D -> 0 its load falls like L, the true load like
+  L^3).
+
 Finite volumes.  The pad arc [theta_start, theta_end] is cut into N equal cells, dtheta = arc/N,
 ds = R dtheta. Film-thickness stations are the N+1 cell faces theta_i = theta_start + i dtheta and
 the N cell centres; pressures P_j live at the centres. The circumferential flow per unit axial
@@ -31,6 +48,7 @@ with P = 0 (gauge supply) imposed at the two edge faces of a pad, half a cell fr
 
     q_{j+1} - q_j + ds ( a_j P_j + hdot_j ) = 0,   a_j = 8 h_j^3 / (12 mu L^2)  (h_j at centre j),
 
+(with c_q, c_l of (1'): g_i = c_q h_i^3/(12 mu ds), a_j = c_l 8 h_j^3/(12 mu L^2)),
 i.e. the tridiagonal M-matrix system A P = b,
 
     -g_j P_{j-1} + (g_j + g_{j+1} + ds a_j) P_j - g_{j+1} P_{j+1} = -U (h_{j+1} - h_j)/2 - ds hdot_j,
@@ -52,7 +70,12 @@ active cells with r_j < 0, add free cells with P_j < p_cav; repeat until the set
 The comparisons carry a relative tolerance of 1e-13 (of the pressure scale max|P| + |p_cav|, and
 of the row's flow scale) so that a cell sitting exactly on the cavitation boundary cannot cycle.
 The active set is kept in an int64 array passed in and out (warm start: consecutive evaluations of
-a transient typically converge in one or two passes). p_cav = -inf switches cavitation off.
+a transient typically converge in one or two passes). p_cav = -inf switches cavitation off: the
+tridiagonal solve alone, the film carrying any tension (`ModelOptions.cavitation = "none"` sets it,
+`Bearing.film_cavitation_pressure`). On a pad the literal film (c_l = 0) keeps A a nonsingular
+M-matrix: its rows are weakly diagonally dominant, strictly in the two edge cells that see the
+supply pressure, and A is irreducible. A periodic film without leakage would be singular (its
+pressure level undetermined), so `Bearing` refuses film = "literal" for a plain bearing.
 
 Film thickness (Lund; tpjb.nonlinear.bearing conventions).  At a station theta of pad k (pivot phi):
 
@@ -70,11 +93,12 @@ generalised forces Q_q = int p dh/dq dA of bearing.py.
 
 Compiled API (numba, cache=True, fastmath off; callable from other @njit code)
 -----------------------------------------------------------------------------
-``pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, xj, yj, vxj, vyj,
-           xi, vxi, delta, vdelta, p, active, work, out) -> int``
+``pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, flow_factor, leak_factor,
+           xj, yj, vxj, vyj, xi, vxi, delta, vdelta, p, active, work, out) -> int``
     stations: float64[N_STATION_ROWS, 2N+1] C-contiguous (see ``pad_stations``; column 2i is
     face i, column 2i+1 is centre i); dtheta [rad]; R journal radius, L pad length, arm = R + t [m];
     mu [Pa s]; U = rotation*Omega*R [m/s]; p_cav [Pa] (-inf: off); periodic: bool;
+    flow_factor c_q and leak_factor c_l of (1') (`film_coefficients`: (2/3, 1) or (1, 0));
     journal x, y [m], vx, vy [m/s]; pad xi [m], xidot [m/s], delta [rad], deltadot [rad/s];
     p: float64[N] out (cell-centre pressures, Pa); active: int64[N] in/out (1 = cell at p_cav);
     work: float64[WORK_ROWS, >= N+1] scratch (``make_work``); out: float64[OUT_SIZE] written with
@@ -83,13 +107,14 @@ Compiled API (numba, cache=True, fastmath off; callable from other @njit code)
     Returns STATUS_OK (0), STATUS_CONTACT (1: h <= 0 or NaN somewhere; forces NaN, p untouched,
     out[OUT_HMIN] the smallest thickness or NaN) or
     STATUS_NOT_CONVERGED (2: active set still changing after N + 10 passes; p is the last pass).
-``film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, p, active, work, out) -> int``
+``film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, flow_factor, leak_factor, p, active,
+             work, out) -> int``
     The core shared by pad_film, for an arbitrary film: hf float64[>= N+1] face thicknesses (in
     periodic mode hf[N] is not used: face N is face 0), hc float64[>= N] centre thicknesses,
     hdot float64[>= N] centre squeeze rates [m/s], ds = R dtheta [m]; N = p.shape[0]. Uses work rows
     0..5 only; writes out[OUT_HMIN], out[OUT_PASSES]; same status codes.
-``bearing_film(stations3, dtheta, R, L, arm, mu, U, p_cav, periodic, journal, pads, p2, active2,
-               work, out2) -> int``
+``bearing_film(stations3, dtheta, R, L, arm, mu, U, p_cav, periodic, flow_factor, leak_factor,
+               journal, pads, p2, active2, work, out2) -> int``
     All pads: stations3[n_pads, rows, 2N+1], journal float64[4] = (x, y, vx, vy),
     pads float64[n_pads, 4] = (xi, delta, xidot, deltadot), p2/active2 [n_pads, N],
     out2[n_pads, OUT_SIZE]. Returns the worst status (1 before 2 before 0).
@@ -212,7 +237,8 @@ def _solve_rows(lo, di, up, rh, active, p_cav, periodic, x, cp, z, n):
 
 
 @njit(cache=True)
-def film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, p, active, work, out):
+def film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, flow_factor, leak_factor, p, active,
+               work, out):
     """Pressures of an arbitrary film (see module docstring for the signature and equations)."""
     n = p.shape[0]
     lo = work[_W_LO]
@@ -222,8 +248,8 @@ def film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, p, active, work, out
     cp = work[_W_CP]
     z = work[_W_Z]
     k12 = 1.0 / (12.0 * mu)
-    cf = (2.0 / 3.0) * k12 / ds                     # g_i = cf h_i^3
-    cl = ds * 8.0 * k12 / (L * L)                   # ds a_j = cl h_j^3
+    cf = flow_factor * k12 / ds                     # g_i = cf h_i^3
+    cl = leak_factor * ds * 8.0 * k12 / (L * L)     # ds a_j = cl h_j^3
     half_u = 0.5 * U
     h0 = hf[0]
     hmin = h0
@@ -293,8 +319,8 @@ def film_solve(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, p, active, work, out
 
 
 @njit(cache=True)
-def pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, xj, yj, vxj, vyj,
-             xi, vxi, delta, vdelta, p, active, work, out):
+def pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, flow_factor, leak_factor,
+             xj, yj, vxj, vyj, xi, vxi, delta, vdelta, p, active, work, out):
     """Film of one pad from its station table and the journal/pad state (see module docstring)."""
     n = p.shape[0]
     hf = work[_W_HF]
@@ -314,7 +340,8 @@ def pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, xj, yj, vxj, v
         sph = stations[ST_SINP, k]
         hc[j] = stations[ST_H0, k] + xi * cph - xj * c - yj * s - tilt * sph
         hd[j] = vxi * cph - vxj * c - vyj * s - tilt_rate * sph
-    status = film_solve(hf, hc, hd, R * dtheta, L, mu, U, p_cav, periodic, p, active, work, out)
+    status = film_solve(hf, hc, hd, R * dtheta, L, mu, U, p_cav, periodic, flow_factor,
+                        leak_factor, p, active, work, out)
     out[OUT_STATUS] = status
     if status == STATUS_CONTACT:
         for i in range(OUT_HMIN):
@@ -341,13 +368,13 @@ def pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, periodic, xj, yj, vxj, v
 
 
 @njit(cache=True)
-def bearing_film(stations3, dtheta, R, L, arm, mu, U, p_cav, periodic, journal, pads,
-                 p2, active2, work, out2):
+def bearing_film(stations3, dtheta, R, L, arm, mu, U, p_cav, periodic, flow_factor, leak_factor,
+                 journal, pads, p2, active2, work, out2):
     """All pads of a bearing; returns the worst status (1 before 2 before 0)."""
     worst = STATUS_OK
     for k in range(stations3.shape[0]):
-        st = pad_film(stations3[k], dtheta, R, L, arm, mu, U, p_cav, periodic,
-                      journal[0], journal[1], journal[2], journal[3],
+        st = pad_film(stations3[k], dtheta, R, L, arm, mu, U, p_cav, periodic, flow_factor,
+                      leak_factor, journal[0], journal[1], journal[2], journal[3],
                       pads[k, 0], pads[k, 2], pads[k, 1], pads[k, 3],
                       p2[k], active2[k], work, out2[k])
         if st == STATUS_CONTACT or (st == STATUS_NOT_CONVERGED and worst == STATUS_OK):
@@ -408,6 +435,18 @@ def pad_stations(bearing: Bearing, k: int, cells: int | None = None) -> tuple[np
     return st, dtheta
 
 
+# (circumferential-flow factor c_q, leakage factor c_l) of equation (1') per film model.
+FILM_COEFFICIENTS = {"parabolic": (2.0 / 3.0, 1.0), "literal": (1.0, 0.0)}
+
+
+def film_coefficients(bearing: Bearing) -> tuple[float, float]:
+    """(flow_factor c_q, leak_factor c_l) of equation (1') for `bearing.model.film`:
+    (2/3, 1) for "parabolic", (1, 0) for "literal" (module docstring)."""
+    if not isinstance(bearing, Bearing):
+        raise InputError("bearing", bearing, "a tpjb.nonlinear.bearing.Bearing")
+    return FILM_COEFFICIENTS[bearing.model.film]
+
+
 def make_work(cells: int) -> np.ndarray:
     """Scratch array for pad_film / film_solve: float64[WORK_ROWS, cells + 1]."""
     return np.zeros((WORK_ROWS, cells + 1))
@@ -429,7 +468,9 @@ class BearingFilmResult:
     Optional (``details=True``), per pad: power_loss [W] (journal shear, full film assumed over the
     whole pad), leading_flow (into the pad at its leading edge) and trailing_flow (out at its
     trailing edge) [m^3/s], side_flow (sum of both sides) [m^3/s]; NaN edge flows for a plain
-    (periodic) film, which has no edges.
+    (periodic) film, which has no edges. Edge and side flows are those of the cell balance (1'):
+    the literal film has no side flow (c_l = 0), and its edge flows carry c_q = 1. The power's
+    pressure term integrates the parabolic profile over the length (2L/3), as the load does.
     """
 
     speed: float
@@ -481,7 +522,9 @@ class FilmModel:
     Kind "plain": one periodic 360 degree film; "fixed": pad states must be zero (or None).
     The active sets are kept between calls (warm start); `reset()` clears them.
     Attributes for compiled callers: stations float64[n_pads, N_STATION_ROWS, 2N+1], dtheta, R, L,
-    arm, mu, p_cav, periodic, rotation, pressure, active, work, out (see `bearing_film`).
+    arm, mu, p_cav (`Bearing.film_cavitation_pressure`: -inf without cavitation), periodic,
+    flow_factor, leak_factor (`film_coefficients`), rotation, pressure, active, work, out (see
+    `bearing_film`).
     """
 
     def __init__(self, bearing: Bearing, cells: int | None = None):
@@ -502,7 +545,8 @@ class FilmModel:
         self.L = bearing.length
         self.arm = bearing.radius + bearing.pad_thickness
         self.mu = bearing.lubricant.viscosity
-        self.p_cav = float(bearing.lubricant.cavitation_pressure)
+        self.p_cav = bearing.film_cavitation_pressure
+        self.flow_factor, self.leak_factor = film_coefficients(bearing)
         self.rotation = bearing.rotation
         n = self.cells
         self.pressure = np.zeros((self.n_pads, n))
@@ -536,7 +580,8 @@ class FilmModel:
                                  f"zeros (or None): {self.bearing.kind} pads do not move")
         U = self.rotation * float(speed) * self.R
         status = bearing_film(self.stations, self.dtheta, self.R, self.L, self.arm, self.mu, U,
-                              self.p_cav, self.periodic, journal, pads, self.pressure,
+                              self.p_cav, self.periodic, self.flow_factor, self.leak_factor,
+                              journal, pads, self.pressure,
                               self.active, self.work, self.out)
         out = self.out
         if status == STATUS_CONTACT:
@@ -581,11 +626,11 @@ class FilmModel:
             Pf[:, 1:-1] = 0.5 * (P[:, 1:] + P[:, :-1])
         dpds = np.diff(Pf, axis=1) / ds
         power = np.sum(mu * U * U * L / hc + U * hc / 2.0 * (2.0 * L / 3.0) * dpds, axis=1) * ds
-        side = L * np.sum(ds * 8.0 * hc**3 * P / (12.0 * mu * L * L), axis=1)
+        side = self.leak_factor * L * np.sum(ds * 8.0 * hc**3 * P / (12.0 * mu * L * L), axis=1)
         if self.periodic:
             lead = trail = np.full(self.n_pads, np.nan)
         else:
-            g = 2.0 * (2.0 / 3.0) / (12.0 * mu * ds)
+            g = 2.0 * self.flow_factor / (12.0 * mu * ds)
             q0 = L * (-g * hf[:, 0] ** 3 * P[:, 0] + U * hf[:, 0] / 2.0)
             qn = L * (g * hf[:, -1] ** 3 * P[:, -1] + U * hf[:, -1] / 2.0)
             lead, trail = (q0, qn) if self.rotation == 1 else (-qn, -q0)

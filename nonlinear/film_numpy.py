@@ -5,8 +5,13 @@ Independent of the compiled kernel in every step that could hide a mistake:
   (no station table);
 * the system is assembled as operators, A = Div diag(-k_f) Grad + diag(ds a), b = -Div(U h_f/2) - ds hdot:
   Grad maps cell pressures to face gradients (edge faces at gauge 0, half a cell away; in periodic
-  mode face 0 couples cells N-1 and 0), k_f = (2/3) h_f^3/(12 mu) is the face conductance, Div the
-  cell-balance difference q_{j+1} - q_j (see the derivation in film.py's docstring);
+  mode face 0 couples cells N-1 and 0), k_f the face conductance, a the side leakage per unit area,
+  Div the cell-balance difference q_{j+1} - q_j (see the derivation in film.py's docstring). The
+  film model is spelled out here from its name, not taken from the kernel's coefficients:
+  "parabolic" (the z-integral of the profile P (1 - 4 z^2/L^2)): k_f = (2/3) h_f^3/(12 mu),
+  a = 8 h_c^3/(12 mu L^2); "literal" (Armentrout 2022 Eqs. 5-7, per unit length as printed):
+  k_f = h_f^3/(12 mu), a = 0. Both carry their load as (2/3) L int P ds;
+* `bearing.model.cavitation` = "none" solves without a bound (p_cav = -inf);
 * it is solved densely (numpy.linalg.solve);
 * the cavitation LCP  P >= p_cav, r = A P - b >= 0, (P - p_cav) r = 0  is solved by Murty's
   least-index principal pivoting (K. G. Murty, Linear Complementarity, Linear and Nonlinear
@@ -49,9 +54,12 @@ def film_thickness(bearing: Bearing, k: int, theta, journal, pad):
     return h, hdot
 
 
-def assemble(hf, hc, hdot, ds, L, mu, U, periodic):
+def assemble(hf, hc, hdot, ds, L, mu, U, periodic, film="parabolic"):
     """Dense A (N, N) and b (N,) of the cell balances A P = b. hf: faces (N+1; in periodic mode
-    the last face is face 0 again and is ignored), hc, hdot: centres (N)."""
+    the last face is face 0 again and is ignored), hc, hdot: centres (N); film: "parabolic" or
+    "literal" (module docstring)."""
+    if film not in ("parabolic", "literal"):
+        raise ValueError(f"film = {film!r}: 'parabolic' or 'literal'")
     hc = np.asarray(hc, dtype=float)
     n = hc.size
     hf = np.asarray(hf, dtype=float)[: (n if periodic else n + 1)]
@@ -71,8 +79,12 @@ def assemble(hf, hc, hdot, ds, L, mu, U, periodic):
     for j in range(n):
         div[j, (j + 1) % nf] += 1.0
         div[j, j] -= 1.0
-    kf = (2.0 / 3.0) * hf**3 / (12.0 * mu)
-    leak = 8.0 * hc**3 / (12.0 * mu * L * L)
+    if film == "parabolic":
+        kf = (2.0 / 3.0) * hf**3 / (12.0 * mu)
+        leak = 8.0 * hc**3 / (12.0 * mu * L * L)
+    else:
+        kf = hf**3 / (12.0 * mu)
+        leak = np.zeros_like(hc)
     A = div @ (-kf[:, None] * grad) + np.diag(ds * leak)
     b = -div @ (U * hf / 2.0) - ds * np.asarray(hdot, dtype=float)
     return A, b
@@ -103,9 +115,9 @@ def solve_lcp(A, b, lower, rtol=1e-12, max_pivots=None):
     raise RuntimeError(f"Murty pivoting did not terminate in {max_pivots} pivots")
 
 
-def solve_film(hf, hc, hdot, ds, L, mu, U, p_cav, periodic):
+def solve_film(hf, hc, hdot, ds, L, mu, U, p_cav, periodic, film="parabolic"):
     """Cell pressures (N,), active set (N,) and balance residual r = A P - b (N,)."""
-    A, b = assemble(hf, hc, hdot, ds, L, mu, U, periodic)
+    A, b = assemble(hf, hc, hdot, ds, L, mu, U, periodic, film)
     p, active, _ = solve_lcp(A, b, p_cav)
     return p, active, A @ p - b
 
@@ -123,8 +135,9 @@ def pad_film_numpy(bearing: Bearing, k: int, cells: int, speed: float, journal, 
     R, L = bearing.radius, bearing.length
     U = bearing.rotation * speed * R
     periodic = bearing.kind == "plain"
+    p_cav = -np.inf if bearing.model.cavitation == "none" else bearing.lubricant.cavitation_pressure
     p, active, r = solve_film(hf, hc, hdot, R * dth, L, bearing.lubricant.viscosity, U,
-                              bearing.lubricant.cavitation_pressure, periodic)
+                              p_cav, periodic, bearing.model.film)
     phi = bearing.pivot_angles_rad[k]
     da = R * dth * 2.0 * L / 3.0
     ft = np.sum(p * np.sin(centres - phi)) * da

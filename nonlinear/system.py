@@ -96,7 +96,9 @@ from tpjb.nonlinear.pivot import LAW_RIGID, pivot_force, pivot_law
 # Scalar parameters of the bearing block, packed in one float64 array (index names).
 (BP_DTHETA, BP_R, BP_L, BP_ARM, BP_MU, BP_PCAV, BP_MASS, BP_INERTIA, BP_COEFF, BP_ROT,
  BP_STOP_LO, BP_STOP_HI, BP_STOP_K, BP_STOP_C) = range(14)
-BP_SIZE = 14
+# Film-model coefficients c_q, c_l of `film.film_coefficients` (`Bearing.model.film`).
+BP_FLOW, BP_LEAK = 14, 15
+BP_SIZE = 16
 # Pad tilt stop (module docstring): natural frequency of the pad on its stop and damping ratio.
 STOP_FREQUENCY = 2.0 * math.pi * 2000.0   # [rad/s]
 STOP_DAMPING_RATIO = 0.3
@@ -125,8 +127,8 @@ def bearing_forces(bp, bi, stations3, cosphi, sinphi, speed, journal, pads, p2, 
     """
     U = bp[BP_ROT] * speed * bp[BP_R]
     status = bearing_film(stations3, bp[BP_DTHETA], bp[BP_R], bp[BP_L], bp[BP_ARM], bp[BP_MU], U,
-                          bp[BP_PCAV], bi[BI_PERIODIC] != 0, journal, pads, p2, active2, work,
-                          out2)
+                          bp[BP_PCAV], bi[BI_PERIODIC] != 0, bp[BP_FLOW], bp[BP_LEAK], journal,
+                          pads, p2, active2, work, out2)
     fx = 0.0
     fy = 0.0
     hx = 0.0
@@ -251,7 +253,7 @@ class BearingBlock:
             c_stop = 2.0 * STOP_DAMPING_RATIO * self.pad.inertia_eff * STOP_FREQUENCY
         self.bp = np.array([f.dtheta, f.R, f.L, f.arm, f.mu, f.p_cav, self.pad.mass,
                             self.pad.inertia_eff, self.coeff, float(f.rotation), stops[0],
-                            stops[1], k_stop, c_stop])
+                            stops[1], k_stop, c_stop, f.flow_factor, f.leak_factor])
         self.bi = np.array([self.law, trans_lock, tilt_lock, int(f.periodic)], dtype=np.int64)
         self.pivot_f = np.zeros(self.n_pads)
         self.force = np.zeros(4)

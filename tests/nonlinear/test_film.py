@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -10,10 +11,9 @@ from numba import njit
 
 from tpjb.nonlinear import film
 from tpjb.nonlinear import film_numpy as fn
-from tpjb.nonlinear.bearing import Bearing, Lubricant, Taper
+from tpjb.nonlinear.bearing import Bearing, Lubricant, ModelOptions, Taper
 from tpjb.nonlinear.errors import InputError, SimulationError
-
-MIL = 2.54e-5
+from tpjb.reference.units import MIL
 # Oracle tolerance: kernel and oracle solve the same discrete equations by different routes
 # (Thomas/Sherman-Morrison vs dense LU, block active set vs Murty pivoting); their difference is
 # rounding amplified by the condition number of the cell system (~1e3-1e4 at these N), so 1e-12
@@ -22,7 +22,7 @@ ORACLE_RTOL = 1e-12
 
 
 def example_bearing(**kw) -> Bearing:
-    """Table-1-like 4-pad bearing (MODEL.md section 3) with edge tapers, 32 cells."""
+    """Table-1-like 4-pad bearing (Armentrout 2022, Table 1) with edge tapers, 32 cells."""
     args = dict(name="ex", n_pads=4, diameter=0.127, length=0.1016, pad_arc=math.radians(75),
                 set_clearance=4 * MIL, lubricant=Lubricant(0.0207), preload=0.2, cells=32,
                 leading_taper=Taper(math.radians(5), 5 * MIL),
@@ -60,23 +60,32 @@ PADS = np.array([[0.1 * C, 1e-4, 0.01, 0.2], [-0.1 * C, -2e-4, -0.01, 0.1],
                  [0.0, 0.0, 0.0, 0.0], [0.05 * C, 3e-4, 0.0, -0.3]])
 
 
+MODELS = [ModelOptions(), ModelOptions(film="literal"), ModelOptions(cavitation="none"),
+          ModelOptions(film="literal", cavitation="none")]
+
+
+@pytest.mark.parametrize("model", MODELS, ids=lambda m: f"{m.film}-{m.cavitation}")
 @pytest.mark.parametrize("p_cav", [0.0, -5e4, -math.inf])
 @pytest.mark.parametrize("rotation", [1, -1])
-def test_tilting_pads_match_oracle(p_cav, rotation):
-    b = example_bearing(lubricant=Lubricant(0.0207, cavitation_pressure=p_cav), rotation=rotation)
+def test_tilting_pads_match_oracle(p_cav, rotation, model):
+    b = example_bearing(lubricant=Lubricant(0.0207, cavitation_pressure=p_cav), rotation=rotation,
+                        model=model)
     assert_matches_oracle(b, 377.0, (0.2 * C, -0.5 * C, 1e-3, -2e-3), PADS)
 
 
-def test_fixed_pads_match_oracle():
-    b = example_bearing(kind="fixed", orientation="LOP", cells=24)
+@pytest.mark.parametrize("model", MODELS, ids=lambda m: f"{m.film}-{m.cavitation}")
+def test_fixed_pads_match_oracle(model):
+    b = example_bearing(kind="fixed", orientation="LOP", cells=24, model=model)
     assert_matches_oracle(b, 500.0, (-0.3 * C, -0.4 * C, 0.0, 5e-3))
 
 
 @pytest.mark.parametrize("p_cav", [0.0, -3e4, -math.inf])
 def test_plain_periodic_matches_oracle(p_cav):
     for rotation in (1, -1):
-        b = plain_bearing(p_cav=p_cav, rotation=rotation)
-        assert_matches_oracle(b, 100.0, (0.5e-4, 0.2e-4, 1e-3, -4e-4))
+        for cavitation in ("bounded", "none"):
+            b = dataclasses.replace(plain_bearing(p_cav=p_cav, rotation=rotation),
+                                    model=ModelOptions(cavitation=cavitation))
+            assert_matches_oracle(b, 100.0, (0.5e-4, 0.2e-4, 1e-3, -4e-4))
 
 
 def test_ocvirk_short_bearing_limit():
@@ -293,8 +302,8 @@ def test_bad_inputs():
 # so a cached copy could silently keep an old kernel.
 @njit
 def _from_compiled(stations, dtheta, R, L, arm, mu, U, p_cav, p, active, work, out):
-    s = film.pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, False, 0.0, -1e-5, 0.0, 0.0,
-                      0.0, 0.0, 0.0, 0.0, p, active, work, out)
+    s = film.pad_film(stations, dtheta, R, L, arm, mu, U, p_cav, False, 2.0 / 3.0, 1.0, 0.0, -1e-5,
+                      0.0, 0.0, 0.0, 0.0, 0.0, 0.0, p, active, work, out)
     return s
 
 
