@@ -1,4 +1,4 @@
-"""Pad mass, effective inertia about the pivot contact, and the pad equations of motion (MODEL.md 1.3).
+"""Pad mass, effective inertia about the pivot contact, and the pad equations of motion.
 
 Pad body (geometry)
 -------------------
@@ -27,6 +27,23 @@ centre of mass is *not* on the pivot line and the true 2-D distance is used:
 
     d^2 = r_cm^2 + R_o^2 - 2 r_cm R_o cos(gamma),      I_eff = I_cm + M d^2.
 
+The pad tilts about the contact point, so this parallel-axis distance is the one the tilt equation
+needs (`ModelOptions.pad_inertia = "contact"`, the default).
+
+Literal reading of Armentrout 2022 Eq. 1 (`ModelOptions.pad_inertia = "literal"`). The paper writes
+the inertia about the pivot as I_pad + M_pad (pivot offset)^2 without defining "pivot offset". Its
+tables give the pivot offset only as the dimensionless fraction of the arc (0.5), which cannot be
+squared into an inertia (M_pad 0.5^2 has units of mass). The reading taken here is the length that
+makes Eq. 1 dimensionally an inertia and is named by the same words: the circumferential distance
+between the centre of mass and the pivot, the arc at the centre-of-mass radius,
+
+    s_offset = |alpha - 1/2| beta r_cm,            I_eff = I_cm + M s_offset^2,
+
+zero for a centred pivot. It leaves out the radial lever arm from the centre of mass to the contact
+(R_o - r_cm cos(gamma), about half the pad thickness), so it understates the tilt inertia about
+the contact by about M (R_o - r_cm)^2 for a centred pivot (`PadInertia.lever_arm` is the distance
+used, `d` the true one).
+
 Overrides: `Bearing.pad_mass` replaces M; when only the mass is given, I_cm is scaled by
 M / M_geometry (same shape, equivalent density). `Bearing.pad_inertia` replaces I_cm (about the
 centre of mass, as bearing.py documents); d always comes from the geometry.
@@ -44,8 +61,8 @@ housing) the pivot pushes the pad *inward*, -f(a) e_r, when compressed (`tpjb.no
     I_eff delta_ddot          = M_film               ->  delta_ddot = M_film / I_eff
 
 xi_ddot is relative to the housing, whose acceleration along e_r(phi_k) is Xddot_H (pass 0 when
-xi is an inertial coordinate or the housing is fixed). Neglected, as in MODEL 1.3: the
-translation-tilt inertia coupling of an offset pivot (CoM off the pivot line) and the moment of the
+xi is an inertial coordinate or the housing is fixed). Neglected (two uncoupled pad DOFs, as the
+paper's Eqs. 1-3 have them): the translation-tilt inertia coupling of an offset pivot (CoM off the pivot line) and the moment of the
 housing's tangential acceleration about the contact point (both vanish for a centred pivot on a
 fixed housing).
 
@@ -99,12 +116,15 @@ def sector_properties(inner_radius: float, outer_radius: float, arc: float, leng
 class PadInertia:
     """Mass properties of one pad about its pivot contact point (SI).
 
-    mass [kg]; inertia_cm: about the centre of mass [kg m^2]; inertia_eff = inertia_cm + mass d^2
-    about the pivot contact [kg m^2]; d: centre of mass to contact distance [m];
+    mass [kg]; inertia_cm: about the centre of mass [kg m^2]; inertia_eff = inertia_cm +
+    mass lever_arm^2, the tilt inertia the equations of motion use [kg m^2]; d: centre of mass to
+    contact distance [m]; lever_arm: the parallel-axis distance of inertia_eff [m], d for the
+    "contact" model, the arc offset |alpha - 1/2| beta r_cm for "literal" (module docstring);
     cm_radial, cm_tangential: components [m] of the vector contact -> centre of mass along e_r(phi)
     and e_theta(phi) (cm_radial < 0: the centre of mass lies inside the contact radius);
     inner_radius, outer_radius: R + C_p and R + t [m]; r_cm: centre-of-mass radius from the pad's
-    centre of curvature [m]; mass_given, inertia_given: whether Bearing overrides were used.
+    centre of curvature [m]; mass_given, inertia_given: whether Bearing overrides were used;
+    model: the `ModelOptions.pad_inertia` it was computed with.
     """
 
     mass: float
@@ -118,6 +138,8 @@ class PadInertia:
     r_cm: float
     mass_given: bool
     inertia_given: bool
+    lever_arm: float = math.nan
+    model: str = "contact"
 
     def to_dict(self) -> dict:
         return dict(self.__dict__)
@@ -148,16 +170,21 @@ def pad_inertia(bearing: Bearing, k: int = 0) -> PadInertia:
     cm_radial = r_cm * math.cos(gamma) - ro
     cm_tangential = r_cm * math.sin(gamma)
     d = math.hypot(cm_radial, cm_tangential)
+    if bearing.model.pad_inertia == "literal":
+        lever = abs(bearing.pivot_offset - 0.5) * bearing.pad_arc * r_cm
+    else:
+        lever = d
 
     mass = m_geo if bearing.pad_mass is None else float(bearing.pad_mass)
     if bearing.pad_inertia is not None:
         i_cm = float(bearing.pad_inertia)
     else:
         i_cm = i_cm_geo * mass / m_geo
-    return PadInertia(mass=mass, inertia_cm=i_cm, inertia_eff=i_cm + mass * d * d, d=d,
+    return PadInertia(mass=mass, inertia_cm=i_cm, inertia_eff=i_cm + mass * lever * lever, d=d,
                       cm_radial=cm_radial, cm_tangential=cm_tangential, inner_radius=ri,
                       outer_radius=ro, r_cm=r_cm, mass_given=bearing.pad_mass is not None,
-                      inertia_given=bearing.pad_inertia is not None)
+                      inertia_given=bearing.pad_inertia is not None, lever_arm=lever,
+                      model=bearing.model.pad_inertia)
 
 
 def dof_locks(bearing: Bearing) -> tuple[int, int]:

@@ -6,13 +6,14 @@ import numpy as np
 import pytest
 from scipy.integrate import dblquad
 
-from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
+from tpjb.nonlinear.bearing import Bearing, Lubricant, ModelOptions, Pivot
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.pad import (dof_locks, pad_accelerations, pad_accelerations_reference,
                                 pad_inertia, pads_accelerations, sector_properties)
 from tpjb.nonlinear.pivot import LAW_HERTZ, LAW_LINEAR, LAW_RIGID, pivot_force, pivot_law
+from tpjb.reference.units import INCH
 
-INCH = 0.0254
+LITERAL = ModelOptions(pad_inertia="literal")
 ROUND = 1e-13  # roundoff-level: a few correctly rounded operations apart (~500 eps headroom)
 QUAD = 1e-9    # dblquad at epsrel 1e-11 on smooth integrands: 1e-9 leaves two decades
 
@@ -42,6 +43,23 @@ def brute_force(bearing, k=0):
                      start, end, ri, ro, **opts)
     d = math.hypot(mx / mass - cx, my / mass - cy)
     return mass, d, i_c
+
+
+def brute_force_cm(bearing):
+    """Mass, centre-of-mass radius from the pad's centre of curvature and inertia about the centre
+    of mass, each by 2-D quadrature over the pad (the inertia directly about the quadrature CoM)."""
+    ri = bearing.radius + bearing.pad_clearance
+    ro = bearing.radius + bearing.pad_thickness
+    start, end = bearing.pad_edges(0)
+    rl = bearing.pad_density * bearing.length
+    opts = dict(epsabs=0, epsrel=1e-11)
+    mass, _ = dblquad(lambda r, th: rl * r, start, end, ri, ro, **opts)
+    cx = dblquad(lambda r, th: rl * r * r * math.cos(th), start, end, ri, ro, **opts)[0] / mass
+    cy = dblquad(lambda r, th: rl * r * r * math.sin(th), start, end, ri, ro, **opts)[0] / mass
+    i_cm, _ = dblquad(lambda r, th: rl * r * ((r * math.cos(th) - cx) ** 2
+                                              + (r * math.sin(th) - cy) ** 2),
+                      start, end, ri, ro, **opts)
+    return mass, math.hypot(cx, cy), i_cm
 
 
 def test_full_ring_and_thin_arc_limits():
@@ -79,6 +97,40 @@ def test_centred_pivot_has_cm_on_pivot_line_and_offset_mirrors_with_rotation():
     ccw, cw = pad_inertia(table1(pivot_offset=0.6)), pad_inertia(table1(pivot_offset=0.6, rotation=-1))
     assert ccw.cm_tangential == pytest.approx(-cw.cm_tangential, rel=ROUND)
     assert ccw.d == pytest.approx(cw.d, rel=ROUND) and ccw.d > c.d
+
+
+@pytest.mark.parametrize("offset, rotation", [(0.5, 1), (0.6, 1), (0.6, -1), (0.35, 1)])
+def test_literal_pad_inertia_is_cm_inertia_plus_arc_offset(offset, rotation):
+    """pad_inertia = "literal" (Armentrout 2022 Eq. 1 with the pivot offset read as the arc between
+    centre of mass and pivot): I_eff = I_cm + M (|alpha - 1/2| beta r_cm)^2, against the closed-form
+    annular sector (I_O = M (Ro^2 + Ri^2)/2 about the centre of curvature, centroid radius
+    r_cm = (2/3)(Ro^3 - Ri^3)/(Ro^2 - Ri^2) sin(b/2)/(b/2), I_cm = I_O - M r_cm^2) and against 2-D
+    quadrature of the inertia about the centre of mass."""
+    b = table1(pivot_offset=offset, rotation=rotation, model=LITERAL)
+    p = pad_inertia(b)
+    ri, ro, beta = b.radius + b.pad_clearance, b.radius + b.pad_thickness, b.pad_arc
+    mass = b.pad_density * b.length * beta / 2 * (ro**2 - ri**2)
+    r_cm = 2 / 3 * (ro**3 - ri**3) / (ro**2 - ri**2) * math.sin(beta / 2) / (beta / 2)
+    i_cm = mass * (ro**2 + ri**2) / 2 - mass * r_cm**2
+    arc_offset = abs(offset - 0.5) * beta * r_cm
+    assert p.model == "literal" and p.lever_arm == pytest.approx(arc_offset, rel=ROUND, abs=0)
+    assert p.inertia_eff == pytest.approx(i_cm + mass * arc_offset**2, rel=ROUND)
+    m_q, r_q, i_q = brute_force_cm(b)
+    assert p.inertia_eff == pytest.approx(i_q + m_q * (abs(offset - 0.5) * beta * r_q) ** 2, rel=QUAD)
+    # the contact model adds the full CoM-to-contact lever; same mass, same I_cm
+    c = pad_inertia(table1(pivot_offset=offset, rotation=rotation))
+    assert (c.mass, c.inertia_cm, c.d) == (p.mass, p.inertia_cm, p.d)
+    assert c.inertia_eff - p.inertia_eff == pytest.approx(
+        p.mass * (p.d**2 - arc_offset**2), rel=1e-12)
+
+
+def test_literal_centred_pivot_inertia_is_the_cm_inertia():
+    """Centred pivot: the arc offset is zero, so the literal I_eff is I_cm exactly, with overrides
+    too (pad_inertia replaces I_cm, pad_mass the mass of the lever term)."""
+    p = pad_inertia(table1(model=LITERAL))
+    assert p.lever_arm == 0.0 and p.inertia_eff == p.inertia_cm
+    given = pad_inertia(table1(model=LITERAL, pad_mass=3.0, pad_inertia=0.004, pivot_offset=0.6))
+    assert given.inertia_eff == pytest.approx(0.004 + 3.0 * given.lever_arm**2, rel=ROUND)
 
 
 def test_overrides():
