@@ -8,7 +8,8 @@ suggestion.
     parse_lubricant(table)                      -> Lubricant   ([lubricant], [bearing.<n>.lubricant])
     parse_pivot(table, bearing_kind)            -> Pivot       ([bearing.<n>.pivot])
     parse_taper(table, pad_arc, pad_arc_text)   -> Taper       ([bearing.<n>.pads.leading_taper])
-    parse_bearing(table, name, lubricant=None)  -> Bearing     ([bearing.<n>])
+    parse_model(table, base=ModelOptions())     -> ModelOptions ([model]: model laws of every bearing)
+    parse_bearing(table, name, lubricant=None, model=None) -> Bearing ([bearing.<n>])
     parse_operating(table, bearing_names)       -> Operating   ([operating] of a bearing-only case)
     parse_bearing_case(raw, source)             -> BearingCase (a whole kind = "bearing" file)
 
@@ -19,12 +20,14 @@ here, before the dataclasses are built, so that messages show the value as writt
 
 from __future__ import annotations
 
+import difflib
 import math
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
-from tpjb.nonlinear.bearing import (BEARING_KINDS, PIVOT_KINDS, Bearing, Lubricant, Pivot,
-                                    Taper)
+from tpjb.nonlinear.bearing import (BEARING_KINDS, CAVITATION_MODELS, FILM_MODELS,
+                                    PAD_INERTIA_MODELS, PIVOT_KINDS, Bearing, Lubricant,
+                                    ModelOptions, Pivot, Taper)
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference.cases.schema import Table
 
@@ -44,6 +47,9 @@ _BEARING_KEYS = {
 }
 _PIVOT_KEYS = ("radius", "socket_radius", "modulus", "poisson", "housing_modulus",
                "housing_poisson", "stiffness")
+# [model] keys -> allowed values (`tpjb.nonlinear.bearing.ModelOptions`).
+MODEL_CHOICES = {"film": FILM_MODELS, "cavitation": CAVITATION_MODELS,
+                 "pad_inertia": PAD_INERTIA_MODELS}
 
 
 class FrozenMap(Mapping):
@@ -94,7 +100,8 @@ class BearingCase:
     name, summary, description: from [case]; source: the file it was read from; bearings: name ->
     Bearing in file order; operating: speed, static loads, rotating loads, journal masses;
     sources: key path (e.g. "bearing.example.geometry.diameter") -> citation text of that value;
-    references: bibliography lines from [case].references.
+    references: bibliography lines from [case].references; bases: the files this case extends
+    ([case].extends, nearest first; empty for a self-contained file).
     """
 
     name: str
@@ -106,6 +113,7 @@ class BearingCase:
     description: str = ""
     references: tuple[str, ...] = ()
     kind: str = "bearing"
+    bases: tuple[str, ...] = ()
 
     def bearing(self, name: str | None = None) -> Bearing:
         """The bearing called `name`, or the only bearing of the case when `name` is None."""
@@ -298,15 +306,44 @@ def _parse_pads(pads: Table, kind: str) -> dict:
     return args
 
 
+# ---- model options ------------------------------------------------------------------------------
+def parse_model(table: Table | None, base: ModelOptions | None = None) -> ModelOptions:
+    """[model]: which model laws every bearing of the case uses (`ModelOptions`):
+    `film` (parabolic | literal), `cavitation` (bounded | none), `pad_inertia` (contact | literal).
+    Every key is optional; an absent key keeps its value in `base` (default: the derived model,
+    ModelOptions()). Unknown keys and values are InputErrors naming the file, the key, the value and
+    the allowed set."""
+    base = ModelOptions() if base is None else base
+    if table is None:
+        return base
+    for key in table.raw:
+        if key not in MODEL_CHOICES and key not in ("source", "note", "notes"):
+            close = difflib.get_close_matches(key, list(MODEL_CHOICES), n=1, cutoff=0.5)
+            hint = f"did you mean '{close[0]}'? " if close else ""
+            raise table.error(key, table.raw[key], f"an unknown key ({hint}[model] keys are "
+                              f"{', '.join(MODEL_CHOICES)})")
+    args = {key: table.string(key, getattr(base, key), choices=choices)
+            for key, choices in MODEL_CHOICES.items()}
+    table.finish()
+    return ModelOptions(**args)
+
+
+def model_option_error(exc: InputError, source: str, bearing: str) -> InputError:
+    """An InputError of `Bearing` about its model options, located at the case's [model] table."""
+    return InputError(exc.field, exc.value, f"{exc.allowed} (bearing {bearing!r})", source)
+
+
 # ---- bearing ------------------------------------------------------------------------------------
-def parse_bearing(table: Table, name: str, lubricant: Lubricant | None = None) -> Bearing:
+def parse_bearing(table: Table, name: str, lubricant: Lubricant | None = None,
+                  model: ModelOptions | None = None) -> Bearing:
     """[bearing.<name>] -> Bearing. Keys: `kind` (tilting | fixed | plain; default tilting),
     `rotation` ("ccw" = +1 or "cw" = -1, see tpjb.nonlinear.bearing; default ccw), `cells`
     (finite-volume cells per pad, default 40), sub-tables [geometry] (diameter, length,
     set_clearance, preload), [pads] (count, arc, pivot_offset, orientation | first_pivot_angle |
     pivot_angles, thickness, density, optional mass, inertia, [leading_taper], [trailing_taper]),
     [pivot] and [lubricant]. The bearing's own [lubricant] wins over `lubricant` (a case-wide
-    [lubricant] table parsed by the caller); one of the two must exist.
+    [lubricant] table parsed by the caller); one of the two must exist. `model`: the case's
+    [model] options (`parse_model`; default ModelOptions()).
 
     This function and `parse_lubricant` are the public contract the machine-case parser reuses for
     its [bearing.*] tables."""
@@ -345,10 +382,13 @@ def parse_bearing(table: Table, name: str, lubricant: Lubricant | None = None) -
         raise InputError(table.key_path("lubricant"), "<missing>",
                          "a [lubricant] table here or a case-wide [lubricant] table", table.source)
     args["lubricant"] = lubricant
+    args["model"] = ModelOptions() if model is None else model
     table.finish()
     try:
         return Bearing(**args)
     except InputError as exc:
+        if exc.field.startswith("model."):
+            raise model_option_error(exc, table.source, name) from None
         raise _relocate(exc, table, _BEARING_KEYS) from None
 
 
@@ -388,8 +428,13 @@ def parse_operating(table: Table, bearing_names) -> Operating:
 
 
 def parse_case_header(root: Table) -> dict:
-    """[case]: name, summary, kind (bearing | machine), optional description and references."""
+    """[case]: name, summary, kind (bearing | machine), optional description and references.
+    (`extends` is resolved before parsing, by `tpjb.reference.cases.read`.)"""
     case = root.table("case")
+    if case.has("extends"):
+        raise case.error("extends", case.raw_value("extends"),
+                         "resolved before parsing: load the file with tpjb.reference.cases.load "
+                         "(or read), which merges it onto its base")
     header = {
         "name": case.string("name"),
         "summary": case.string("summary"),
@@ -405,16 +450,17 @@ def parse_case_header(root: Table) -> dict:
 
 
 def parse_bearing_case(raw: dict, source: str) -> BearingCase:
-    """A whole kind = "bearing" file: [case], optional case-wide [lubricant], [bearing.<name>]...,
-    [operating]."""
+    """A whole kind = "bearing" file: [case], optional [model] (model laws of every bearing),
+    optional case-wide [lubricant], [bearing.<name>]..., [operating]."""
     root = Table(raw, source)
     header = parse_case_header(root)
+    model = parse_model(root.table("model", required=False))
     shared_t = root.table("lubricant", required=False)
     shared = parse_lubricant(shared_t) if shared_t is not None else None
     group = root.table("bearing")
     if not group.raw:
         raise InputError("bearing", {}, "at least one [bearing.<name>] table", source)
-    bearings = {name: parse_bearing(group.table(name), name, shared) for name in group.raw}
+    bearings = {name: parse_bearing(group.table(name), name, shared, model) for name in group.raw}
     operating = parse_operating(root.table("operating"), bearings)
     root.finish()
     header.pop("kind")

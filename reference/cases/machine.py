@@ -12,6 +12,8 @@ source does not give is cited ``source = "reconstructed: <why>"`` or ``"chosen h
     [case]              name, summary, kind = "machine", description, references   (as bearing cases)
     [machine]           bearing_file (opt.): a bearing-only case file (path relative to this file)
                         whose [bearing.<n>] tables the supports name as `model`
+    [model]             opt.: film, cavitation, pad_inertia for every bearing of the machine (as in
+                        bearing cases); over a bearing file's own [model], key by key
     [lubricant]         opt., shared by inline [bearing.<n>] tables (as in bearing cases)
     [bearing.<n>]       opt., inline bearing tables (as in bearing cases; used when no bearing_file)
     [rotor]             name, first_station (name of station 0, opt.), modal_damping (opt., 0),
@@ -38,6 +40,7 @@ file, the key path, the value as written and the allowed range; unknown keys are
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,8 +48,9 @@ from pathlib import Path
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import (BearingSupport, Casing, CasingSupport, Disk, Housing, Machine,
                                   Material, Rotor, ShaftElement, Unbalance)
-from tpjb.reference.cases.bearings import (FrozenMap, parse_bearing, parse_bearing_case,
-                                           parse_case_header, parse_lubricant)
+from tpjb.reference.cases.bearings import (FrozenMap, model_option_error, parse_bearing,
+                                           parse_bearing_case, parse_case_header, parse_lubricant,
+                                           parse_model)
 from tpjb.reference.cases.schema import Table
 
 # Sanity bounds (SI) that catch unit slips without restricting real machines.
@@ -89,7 +93,8 @@ class MachineCase:
 
     machine: the `Machine` (rotor, bearing supports, casing, stations name -> index, rated speed);
     operating: rated speed, startup range, unbalance sets; sources: key path -> citation text;
-    bearing_source: the file the bearing models came from (this file when inline)."""
+    bearing_source: the file the bearing models came from (this file when inline); bases: the
+    files this case extends ([case].extends, nearest first)."""
 
     name: str
     summary: str
@@ -101,6 +106,7 @@ class MachineCase:
     references: tuple[str, ...] = ()
     bearing_source: str = ""
     kind: str = "machine"
+    bases: tuple[str, ...] = ()
 
     def station(self, name: str) -> int:
         """Index of the named station."""
@@ -198,7 +204,9 @@ def parse_rotor(table: Table) -> tuple[Rotor, dict]:
 
 # ---- bearings and supports ------------------------------------------------------------------------
 def _bearing_models(root: Table, source: str) -> tuple[dict, str]:
-    """name -> Bearing from [machine].bearing_file, else from inline [bearing.<n>] tables."""
+    """name -> Bearing from [machine].bearing_file, else from inline [bearing.<n>] tables; the
+    machine's [model] applies to every one of them (over a bearing file's own [model])."""
+    model_t = root.table("model", required=False)
     mach = root.table("machine", required=False)
     file = mach.string("bearing_file", None) if mach is not None else None
     if mach is not None:
@@ -213,15 +221,26 @@ def _bearing_models(root: Table, source: str) -> tuple[dict, str]:
         case = parse_bearing_case(raw, bsource)
         if root.has("bearing"):
             raise root.error("bearing", "<inline tables>",
-                             "either [machine].bearing_file or inline [bearing.<n>] tables, not both")
-        return dict(case.bearings), bsource
+                             "either [machine].bearing_file or inline [bearing.<n>] tables, not "
+                             "both (to change bearing inputs, point bearing_file at a variant "
+                             "bearing file that extends the original)")
+        models = {}
+        for name, b in case.bearings.items():
+            try:
+                models[name] = dataclasses.replace(b, model=parse_model(model_t, b.model))
+            except InputError as exc:
+                if exc.source is not None or not exc.field.startswith("model."):
+                    raise
+                raise model_option_error(exc, source, name) from None
+        return models, bsource
     lub_t = root.table("lubricant", required=False)
     lubricant = parse_lubricant(lub_t) if lub_t is not None else None
+    model = parse_model(model_t)
     tables = root.table("bearing", required=False)
     models = {}
     if tables is not None:
         for name in list(tables.raw):
-            models[name] = parse_bearing(tables.table(name), name, lubricant)
+            models[name] = parse_bearing(tables.table(name), name, lubricant, model)
     return models, source
 
 

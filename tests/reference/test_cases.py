@@ -1,8 +1,9 @@
 """Built-in case files and the bearing-case loader: SI values, citations, every validation rule.
 
 Expected SI values are hand conversions from exact unit definitions (1 in = 0.0254 m,
-1 lbf = 4.4482216152605 N, 1 lb = 0.45359237 kg, 1 rpm = 2 pi / 60 rad/s) of the numbers printed in
-Armentrout 2022, Tables 1, 3, 4; RTOL = 1e-12 is floating-point round-off only. Bad files are
+1 lbf = 4.4482216152605 N, 1 lb = 0.45359237 kg, 1 rpm = 2 pi / 60 rad/s; written out as numbers in
+tpjb.reference.units, independently of the pint conversions the loader uses) of the numbers printed
+in Armentrout 2022, Tables 1, 3, 4; RTOL = 1e-12 is floating-point round-off only. Bad files are
 written to tmp_path by editing the text of a built-in file, so each test changes exactly one value.
 """
 
@@ -18,17 +19,11 @@ from importlib import resources
 
 import pytest
 
-from tpjb.nonlinear.bearing import Bearing
+from tpjb.nonlinear.bearing import Bearing, ModelOptions
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import cases
+from tpjb.reference.units import DEG, INCH, LB, LBF, MIL, REYN, RPM
 
-INCH = 0.0254
-MIL = 1e-3 * INCH
-LBF = 4.4482216152605
-LB = 0.45359237
-RPM = 2 * math.pi / 60
-REYN = LBF / INCH**2
-DEG = math.pi / 180
 RTOL = 1e-12
 BEARING_CASES = ("table1_bearing", "compressor_original_bearings", "compressor_alternate_bearings")
 
@@ -419,3 +414,55 @@ def test_plain_and_fixed_bearings(tmp_path):
     path.write_text(MINIMAL.format(kind="plain", geometry="preload = 0.5", pads=""),
                     encoding="utf-8")
     assert "bearing.b.geometry.preload" in _error(path)
+
+
+# ---- [model]: the model laws of every bearing of a case -----------------------------------------
+MODEL_TABLE = '[model]\nfilm = "literal"\ncavitation = {{ value = "none", source = "{why}" }}\n'
+
+
+def _with_model(tmp_path, name: str, table: str, file: str = "model.toml"):
+    """Built-in case `name` with `table` appended (a TOML table may follow any other table)."""
+    path = tmp_path / file
+    path.write_text(_text(name) + "\n" + table, encoding="utf-8")
+    return path
+
+
+def test_builtin_cases_use_the_derived_model():
+    for name in BEARING_CASES:
+        assert all(b.model == ModelOptions() for b in cases.load(name).bearings.values())
+
+
+def test_model_table_applies_to_every_bearing(tmp_path):
+    path = _with_model(tmp_path, "compressor_original_bearings", MODEL_TABLE.format(why="test"))
+    case = cases.load(path)
+    base = cases.load("compressor_original_bearings")
+    want = ModelOptions(film="literal", cavitation="none", pad_inertia="contact")
+    for name, b in case.bearings.items():
+        assert b.model == want
+        assert b == dataclasses.replace(base.bearing(name), model=want)   # nothing else changes
+    assert case.sources["model.cavitation"] == "test"
+
+
+@pytest.mark.parametrize("table, key, shown, allowed", [
+    ('[model]\nfilm = "lit"\n', "model.film", "'lit'", "one of 'parabolic', 'literal'"),
+    ('[model]\ncavitation = "off"\n', "model.cavitation", "'off'", "one of 'bounded', 'none'"),
+    ('[model]\npad_inertia = 1\n', "model.pad_inertia", "1", "a string"),
+    ('[model]\nfilmm = "literal"\n', "model.filmm", "'literal'",
+     "did you mean 'film'? [model] keys are film, cavitation, pad_inertia"),
+    ('[model]\npivot = "sphere"\n', "model.pivot", "'sphere'",
+     "[model] keys are film, cavitation, pad_inertia"),
+])
+def test_model_table_errors_name_file_key_value_and_allowed_set(tmp_path, table, key, shown,
+                                                                allowed):
+    path = _with_model(tmp_path, T1, table)
+    msg = _error(path)
+    for part in (str(path), key, shown, allowed):
+        assert part in msg, msg
+
+
+def test_literal_film_on_a_plain_bearing_is_located_at_the_model_table(tmp_path):
+    path = tmp_path / "plain.toml"
+    path.write_text(MINIMAL.format(kind="plain", geometry="", pads="") + '\n[model]\nfilm = "literal"\n',
+                    encoding="utf-8")
+    msg = _error(path)
+    assert str(path) in msg and "model.film = 'literal'" in msg and "plain" in msg and "'b'" in msg
