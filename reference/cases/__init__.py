@@ -2,17 +2,46 @@
 
     load(name_or_path) -> BearingCase (kind = "bearing") or the machine parser's case ("machine")
     available()        -> [(name, one-line summary)] of the built-in *.toml files in this package
+    read(name_or_path) -> (parsed TOML with its `extends` chain merged, source file)
 
 Modules: `schema` reads one table (units, ranges, unknown keys, citations); `bearings` parses
-bearing, pivot, lubricant and operating tables and the bearing-only case; `machine` (another
-module, optional here) parses rotor/machine cases. `tpjb.reference.units` does every unit conversion.
+bearing, pivot, lubricant, model and operating tables and the bearing-only case; `machine` (another
+module, optional here) parses rotor/machine cases; `inherit` merges a variant onto its base.
+`tpjb.reference.units` does every unit conversion.
+
+Variants. A file whose [case] has ``extends = "<case>"`` holds only what differs from its base (a
+built-in name or a path relative to the file); tables are merged key by key, any other value
+(arrays and arrays of tables included) is replaced whole, and the variant's own [case] name and
+summary are required (`tpjb.reference.cases.inherit`). For example, the Table-1 bearing with the
+paper's printed equations and a larger clearance, saved anywhere as ``my_variant.toml`` and loaded
+with ``load("path/to/my_variant.toml")``::
+
+    [case]
+    extends = "table1_bearing"        # or a path relative to this file: "../cases/base.toml"
+    name = "table1_literal"
+    summary = "Table 1 bearing, Armentrout 2022 Eqs. 1 and 5-7 read literally, 4.5 mil clearance"
+
+    [model]                           # every bearing of the case
+    film = "literal"
+    cavitation = "none"
+    pad_inertia = "literal"
+
+    [bearing.example.geometry]
+    set_clearance = "4.5 mil"         # only this key changes; the rest of the table is inherited
+
+A machine variant extends a machine case the same way; to change its bearings it gives its own
+[model] or points ``[machine] bearing_file`` at a bearing variant (relative to the machine variant).
 
 File layout of a bearing-only case (every value may be written ``key = "4.0 in"`` or, to cite
 it, ``key = { value = "4.0 in", source = "Armentrout 2022, Table 1" }``; a value the source does
 not give is cited ``source = "chosen here: <why>"``; optional ``note`` beside ``source``; tables may carry
 ``source``/``note``/``notes`` keys of their own)::
 
-    [case]            name, summary, kind = "bearing", description, references (both optional)
+    [case]            name, summary, kind = "bearing", description, references (both optional),
+                      extends (optional: the base case of a variant, see above)
+    [model]           optional, the model laws of every bearing (`tpjb.nonlinear.bearing.ModelOptions`):
+                      film (parabolic | literal), cavitation (bounded | none),
+                      pad_inertia (contact | literal); defaults: the derived model
     [lubricant]       optional, shared by every bearing without its own [bearing.<n>.lubricant]:
                       name, viscosity (dynamic)  |  kinematic_viscosity ("32 cSt" or "150 SSU")
                       + temperature + density;  cavitation_pressure (gauge, <= 0, default 0)
@@ -49,14 +78,17 @@ import tomllib
 from importlib import resources
 from pathlib import Path
 
+import dataclasses
+
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference.cases.bearings import (BearingCase, FrozenMap, Operating, parse_bearing,
                                            parse_bearing_case, parse_case_header, parse_lubricant,
-                                           parse_operating, parse_pivot, parse_taper)
+                                           parse_model, parse_operating, parse_pivot, parse_taper)
+from tpjb.reference.cases.inherit import resolve
 from tpjb.reference.cases.schema import Table
 
 __all__ = ["load", "available", "read", "BearingCase", "Operating", "FrozenMap", "parse_bearing",
-           "parse_lubricant", "parse_pivot", "parse_taper", "parse_operating",
+           "parse_lubricant", "parse_pivot", "parse_taper", "parse_operating", "parse_model",
            "parse_case_header", "parse_bearing_case", "Table"]
 
 CASE_KINDS = ("bearing", "machine")
@@ -81,15 +113,19 @@ def available() -> list[tuple[str, str]]:
     return out
 
 
-def _locate(name_or_path) -> tuple[object, str]:
-    """(readable resource, source text) for a built-in case name or a path to a TOML file."""
+def _locate(name_or_path, relative_to: str | None = None) -> tuple[object, str]:
+    """(readable resource, source text) for a built-in case name or a path to a TOML file; a
+    relative path is taken relative to the folder of the file `relative_to` when given."""
     text = os.fspath(name_or_path)
     looks_like_path = (isinstance(name_or_path, os.PathLike) or text.endswith(".toml")
                        or os.sep in text or "/" in text)
     if looks_like_path:
         path = Path(text).expanduser()
+        if relative_to is not None and not path.is_absolute():
+            path = Path(relative_to).parent / path
         if not path.is_file():
-            raise InputError("case file", text, "an existing TOML file")
+            where = f" (looked for {path})" if relative_to is not None else ""
+            raise InputError("case file", text, f"an existing TOML file{where}")
         return path, str(path)
     builtins = _builtin_files()
     if text not in builtins:
@@ -100,9 +136,9 @@ def _locate(name_or_path) -> tuple[object, str]:
     return builtins[text], str(builtins[text])
 
 
-def read(name_or_path) -> tuple[dict, str]:
-    """The parsed TOML of a case and its source text (file path), syntax errors as InputError."""
-    resource, source = _locate(name_or_path)
+def _read_one(name_or_path, relative_to: str | None = None) -> tuple[dict, str]:
+    """The parsed TOML of one file and its source text, syntax errors as InputError."""
+    resource, source = _locate(name_or_path, relative_to)
     try:
         return tomllib.loads(resource.read_text(encoding="utf-8")), source
     except tomllib.TOMLDecodeError as exc:
@@ -111,12 +147,33 @@ def read(name_or_path) -> tuple[dict, str]:
         raise InputError("<file>", str(exc), "UTF-8 text", source) from None
 
 
+def read_chain(name_or_path) -> tuple[dict, str, tuple[str, ...]]:
+    """(parsed TOML merged onto its [case].extends chain, source file, base files nearest first)."""
+    raw, source = _read_one(name_or_path)
+    merged, bases = resolve(raw, source, _read_one)
+    return merged, source, bases
+
+
+def read(name_or_path) -> tuple[dict, str]:
+    """The parsed TOML of a case, merged onto its bases when it extends one (`inherit`), and its
+    source text (file path); syntax errors, missing bases and cycles as InputError."""
+    raw, source, _ = read_chain(name_or_path)
+    return raw, source
+
+
 def load(name_or_path):
     """Load a case by built-in name ("table1_bearing") or path; returns typed SI objects.
 
     kind = "bearing" -> `BearingCase`; kind = "machine" -> whatever
-    `tpjb.reference.cases.machine.load_machine(raw, source)` returns."""
-    raw, source = read(name_or_path)
+    `tpjb.reference.cases.machine.load_machine(raw, source)` returns. A variant
+    ([case].extends) is merged onto its base first; the case's `bases` lists the chain."""
+    raw, source, bases = read_chain(name_or_path)
+    case = _parse(raw, source)
+    return dataclasses.replace(case, bases=bases) if bases else case
+
+
+def _parse(raw: dict, source: str):
+    """The typed case of a merged document, dispatched on [case].kind."""
     kind = Table(raw, source).table("case").string("kind", choices=CASE_KINDS)
     if kind == "machine":
         try:
