@@ -219,3 +219,17 @@ def test_machine_variant_with_inline_bearings_over_a_bearing_file_says_what_to_d
                     '[bearing.impeller_end.geometry]\nset_clearance = "3.0 mil"\n')
     msg = _error(path)
     assert "bearing_file" in msg and "variant bearing file" in msg
+
+
+def test_the_documented_example_loads(tmp_path):
+    """The variant example in the tpjb.reference.cases docstring is a working case file."""
+    doc = cases.__doc__
+    block = doc[doc.index("    [case]\n    extends"):doc.index("A machine variant")]
+    text = "\n".join(line[4:] for line in block.rstrip().splitlines())
+    path = tmp_path / "my_variant.toml"
+    path.write_text(text + "\n", encoding="utf-8")
+    case, base = cases.load(path), cases.load("table1_bearing")
+    b = case.bearing()
+    assert b.model == ModelOptions(film="literal", cavitation="none", pad_inertia="literal")
+    assert b == dataclasses.replace(base.bearing(), set_clearance=b.set_clearance, model=b.model)
+    assert b.set_clearance == pytest.approx(4.5 * MIL, rel=1e-12)
