@@ -120,7 +120,8 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
 
 
-def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds():
+@pytest.mark.parametrize("how", ["p_cav = -inf", "model.cavitation = none"])
+def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(how):
     """The same coupling end with no cavitation bound (p_cav = -inf, film tension unlimited): a
     cold Newton start fails like the suction case, the continuation through the finite bounds
     `UNBOUNDED_STEPS` finds it. Checked as above (load, moments, pivots to 1e-9 of the load), and
@@ -128,8 +129,14 @@ def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(
     bounded problem at that bound has the same solution (solving it from the unbounded result
     moves no DOF by more than 1e-9 of the clearance)."""
     bc = cases.load("compressor_original_bearings")
-    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-math.inf)
-    b = dataclasses.replace(bc.bearings["coupling_end"], lubricant=lub)
+    b = bc.bearings["coupling_end"]
+    if how == "p_cav = -inf":
+        lub = dataclasses.replace(b.lubricant, cavitation_pressure=-math.inf)
+        b = dataclasses.replace(b, lubricant=lub)
+    else:
+        lub = b.lubricant
+        b = dataclasses.replace(b, model=dataclasses.replace(b.model, cavitation="none"))
+    assert b.film_cavitation_pressure == -math.inf
     speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
     with pytest.raises(eqm.EquilibriumError):
         eqm._solve_equilibrium(b, speed, w)
@@ -146,7 +153,8 @@ def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(
     assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
     last = eqm.UNBOUNDED_STEPS[-1]
     assert np.min(sysm.backend.model.pressure) > last
-    bounded = dataclasses.replace(b, lubricant=dataclasses.replace(lub, cavitation_pressure=last))
+    bounded = dataclasses.replace(b, lubricant=dataclasses.replace(lub, cavitation_pressure=last),
+                                  model=dataclasses.replace(b.model, cavitation="bounded"))
     rb = eqm.solve_equilibrium(bounded, speed, w, start=r.q)
     assert np.max(np.abs(rb.q - r.q) / BearingSystem(bounded).scale) <= 1e-9
 
