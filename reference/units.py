@@ -13,18 +13,10 @@ for a temperature is read as kelvin; every converted value must be finite. Angul
 accelerations must carry an angle unit ("rpm", "rad/s", "rev/s", "deg/s"): pint would read "Hz"
 as rad/s, a silent factor 2 pi for a shaft speed meant in revolutions per second.
 
-Unit constants: the SI value of one unit, by its exact definition, for code that converts fixed
-numbers (studies, plots and tests in US customary units) without parsing text. Multiply a number
-in the unit by the constant to get SI, divide an SI value by it to get the number in the unit:
-
-    INCH = 0.0254 m, MIL = 1e-3 in, LB = 0.45359237 kg (avoirdupois pound), OZ = LB / 16,
-    STANDARD_GRAVITY = 9.80665 m/s^2, LBF = LB * STANDARD_GRAVITY, PSI = LBF / INCH^2,
-    REYN = PSI * 1 s (lbf s / in^2), OZ_IN = OZ * INCH (unbalance), ATM = 101325 Pa,
-    RPM = pi / 30 rad/s (so n [rpm] = omega / RPM), LBF_PER_IN = LBF / INCH (stiffness),
-    LBF_S_PER_IN = LBF / INCH (damping, per unit velocity).
-
-These are the only unit constants of the package; tpjb.nonlinear and tpjb.linear need none (SI
-inside).
+Unit constants (INCH, MIL, LB, OZ, LBF, PSI, REYN, OZ_IN, ATM, RPM, DEG, LBF_PER_IN, ...): the SI
+value of one unit by its exact definition, for code that converts fixed numbers without parsing
+text. These are the only unit constants of the package; tpjb.nonlinear and tpjb.linear need none
+(SI inside).
 """
 
 from __future__ import annotations
@@ -38,20 +30,6 @@ from scipy.optimize import brentq
 
 from tpjb.nonlinear.errors import InputError
 
-INCH = 0.0254                       # m
-MIL = 2.54e-5                       # m, 1e-3 in
-LB = 0.45359237                     # kg
-OZ = 0.028349523125                 # kg, LB / 16
-STANDARD_GRAVITY = 9.80665          # m/s^2
-LBF = 4.4482216152605               # N, LB * STANDARD_GRAVITY
-PSI = LBF / INCH**2                 # Pa
-REYN = PSI                          # Pa s per lbf s / in^2
-OZ_IN = INCH * OZ                   # kg m
-ATM = 101325.0                      # Pa
-RPM = math.pi / 30.0                # rad/s per rpm
-LBF_PER_IN = LBF / INCH             # N/m per lbf/in
-LBF_S_PER_IN = LBF / INCH           # N s/m per lbf s/in
-
 ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 ureg.define("reyn = lbf * second / inch**2")
 ureg.define("rev = turn")
@@ -63,14 +41,23 @@ Q_ = ureg.Quantity
 _MIL = re.compile(r"\bmils?\b")
 
 # Exact unit definitions in SI, for code that needs a number rather than a parse (expected values in
-# tests, report scales). Each is the defining value, written out independently of pint.
+# tests, report scales, fixed US-customary inputs of studies). Each is the defining value, written
+# out independently of pint. Multiply a number in the unit by the constant to get SI; divide an SI
+# value by it to get the number in the unit.
 INCH = 0.0254                 # m, international inch (exact)
 MIL = 2.54e-5                 # m, a thousandth of an inch (exact)
 LB = 0.45359237               # kg, avoirdupois pound (exact)
+OZ = 0.028349523125           # kg, avoirdupois ounce = LB / 16 (exact)
+STANDARD_GRAVITY = 9.80665    # m/s^2 (exact)
 LBF = 4.4482216152605         # N, pound-force = 1 lb x 9.80665 m/s^2 (exact)
+PSI = LBF / INCH**2           # Pa, lbf / in^2
+REYN = LBF / INCH**2          # Pa s per reyn (lbf s / in^2)
+OZ_IN = INCH * OZ             # kg m, unbalance of 1 oz at 1 in
+ATM = 101325.0                # Pa, standard atmosphere (exact)
 RPM = math.pi / 30.0          # rad/s per revolution per minute
 DEG = math.pi / 180.0         # rad per degree
-REYN = LBF / INCH**2          # Pa s per reyn (lbf s / in^2)
+LBF_PER_IN = LBF / INCH       # N/m per lbf/in (stiffness)
+LBF_S_PER_IN = LBF / INCH     # N s/m per lbf s/in (damping)
 
 # Named dimensions accepted by `to_si`, with the SI unit each converts to.
 DIMENSIONS = {

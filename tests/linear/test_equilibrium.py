@@ -145,7 +145,7 @@ def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(
     assert r.continuation_steps >= len(eqm.UNBOUNDED_STEPS)
     wn = np.linalg.norm(w)
     assert r.load_residual <= 1e-9 * wn
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     out, status = sysm.film(speed, r.q)
     assert status == film.STATUS_OK
     f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
@@ -157,7 +157,7 @@ def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(
     bounded = dataclasses.replace(b, lubricant=dataclasses.replace(lub, cavitation_pressure=last),
                                   model=dataclasses.replace(b.model, cavitation="bounded"))
     rb = eqm.solve_equilibrium(bounded, speed, w, start=r.q)
-    assert np.max(np.abs(rb.q - r.q) / BearingSystem(bounded).scale) <= 1e-9
+    assert np.max(np.abs(rb.q - r.q) / BearingForceModel(bounded).scale) <= 1e-9
 
 
 def test_no_equilibrium_is_a_clear_error():

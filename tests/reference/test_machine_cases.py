@@ -3,7 +3,7 @@
 Expected values are the published inputs (Armentrout 2022, Tables 2-4 and its compressor description)
 converted with the exact unit constants of `tpjb.reference.units` (1 in = 0.0254 m,
 1 lbf = 4.4482216152605 N, 1 lb = 0.45359237 kg, 1 oz = 0.028349523125 kg; plain numbers, checked
-against those definitions in tests/reference/test_units.py), not through its text parser.
+against those definitions in tests/reference/test_unit_constants.py), not through its text parser.
 """
 
 import copy

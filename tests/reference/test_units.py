@@ -2,7 +2,7 @@
 
 Expected values are exact unit definitions (1 in = 0.0254 m, 1 lbf = 4.4482216152605 N,
 1 lb = 0.45359237 kg: the module's unit constants, themselves checked against those definitions in
-`test_unit_constants_are_the_exact_definitions`), published conversion factors and a published
+tests/reference/test_unit_constants.py), published conversion factors and a published
 conversion table, never outputs of the text parser under test. Tolerances of 1e-12 relative are
 floating-point round-off only.
 """
@@ -18,27 +18,6 @@ from tpjb.reference import units
 from tpjb.reference.units import INCH, LB, LBF, PSI
 
 RTOL = 1e-12               # floating-point round-off only
-
-
-def test_unit_constants_are_the_exact_definitions():
-    # the definitions themselves (NIST SP 811, appendix B): 1 in = 0.0254 m, 1 lb = 0.45359237 kg,
-    # standard gravity 9.80665 m/s^2, 1 oz = 1/16 lb, 1 atm = 101325 Pa
-    assert (units.INCH, units.LB, units.STANDARD_GRAVITY, units.ATM) == (0.0254, 0.45359237, 9.80665, 101325.0)
-    assert units.MIL == pytest.approx(1e-3 * 0.0254, rel=1e-15)
-    assert units.OZ == 0.45359237 / 16
-    assert units.LBF == pytest.approx(0.45359237 * 9.80665, rel=1e-15)
-    assert units.PSI == pytest.approx(units.LBF / 0.0254**2, rel=1e-15)
-    assert units.REYN == units.PSI                       # lbf s / in^2 in Pa s
-    assert units.OZ_IN == pytest.approx(0.0254 * 0.45359237 / 16, rel=1e-15)
-    assert units.RPM == pytest.approx(2 * math.pi / 60, rel=1e-15)
-    assert units.LBF_PER_IN == units.LBF_S_PER_IN == pytest.approx(units.LBF / 0.0254, rel=1e-15)
-    # and the text parser agrees with them
-    for text, dim, const in (("1 in", "length", units.INCH), ("1 mil", "length", units.MIL),
-                             ("1 lb", "mass", units.LB), ("1 oz", "mass", units.OZ),
-                             ("1 lbf", "force", units.LBF), ("1 psi", "pressure", units.PSI),
-                             ("1 oz*in", "unbalance", units.OZ_IN), ("1 atm", "pressure", units.ATM),
-                             ("1 rpm", "speed", units.RPM), ("1 lbf/in", "stiffness", units.LBF_PER_IN)):
-        assert units.to_si(text, dim) == pytest.approx(const, rel=RTOL)
 
 
 @pytest.mark.parametrize("text, dimension, expected", [
