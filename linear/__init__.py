@@ -3,7 +3,9 @@
 | module          | job |
 |-----------------|-----|
 | `bearing_model` | generalised forces of journal and pad DOFs (1-D film or 2-D reference) and their derivatives |
-| `equilibrium`   | static equilibrium of journal and pads under a static load (Newton on the full set) |
+| `equilibrium`   | static equilibrium of journal and pads under a static load: starts, load and cavitation continuation, the result |
+| `newton`        | Newton's method on the equilibrium equations over a subset of the DOFs; pads seated on their pivots |
+| `pad_states`    | pads the equations leave open: parking of unloaded pads, the dry-edge test, the loaded-tilt start |
 | `coefficients`  | full pad-DOF K, C, M by perturbation; reduced frequency-dependent 2x2 K(omega), C(omega) |
 | `rotordynamics` | undamped modes, critical-speed map, Campbell diagram and log decrement, gravity statics |
 | `statespace`    | synchronous unbalance response with python-control state-space models |

@@ -13,11 +13,8 @@ For a bearing at speed Omega [rad/s] and a static load W = (W_x, W_y) [N] applie
 f the pivot law (Hertz K a^{3/2} for a > 0, exactly 0 when separated). Rigid pivots lock xi_k = 0
 (pivot load = F_r,k, bilateral), fixed pads lock xi and delta, a plain bearing has only (x, y).
 
-Newton's method on the full set: J = dR/dq = -K(q) with K the central-difference stiffness of the
-same film backend plus the analytic pivot stiffness (`BearingForceModel.derivative_matrices`, journal
-and pad columns at 2 x 4 film evaluations per Jacobian). Steps are capped at `max_step` natural
-scales (C_b for lengths, C_b/(R+t) for tilts) and globalised by backtracking on the scaled residual
-norm; a trial position where a film touches (h <= 0) counts as a failed trial.
+Newton's method on the full set (`tpjb.linear.newton`: J = -K with the analytic pivot stiffness,
+capped and backtracked steps, a pseudo-transient start).
 
 Start: the journal 0.3 C_b from the centre along the load (or `start`), the pads first solved
 alone at fixed journal (second try: from the centre)
@@ -36,28 +33,11 @@ times 1e-6 -- a zero load has no scale of its own.
 Pad lift-off: a pad whose radial film force at zero approach is <= 0 (possible with suction,
 p_cav < 0) separates from its pivot (xi_k < 0, f = 0) and floats where F_r,k = 0; the Hertz law is
 C^1 at contact so Newton crosses a = 0 without special treatment; `lifted` flags those pads. A flexure
-pivot carries tension (xi < 0, f < 0). A pad whose film carries no pressure at all (dF_r/dxi = 0:
-an indeterminate position) is held where it is by a Levenberg term (1e-9 of the largest scaled
-Jacobian diagonal entry, added to every diagonal entry), which changes no residual and slows
-Newton's quadratic convergence only for DOFs a million times softer than the stiffest.
+pivot carries tension (xi < 0, f < 0). A pad whose film carries no pressure at all is held where it
+is by a Levenberg term (`tpjb.linear.newton`).
 
-Unloaded pads (p_cav = 0). A film that cannot pull has F_r >= 0, so an equilibrium pad is either
-loaded (F_r = f(xi) > 0, M = 0) or carries nothing, and a pad carries nothing only where its film
-has no converging wedge at all (`BearingForceModel.dry_tilt`). Every pressureless (xi, delta) with
-xi <= 0 is then an equilibrium of that pad -- its position is indeterminate -- and the end of its
-loaded branch (as its load -> 0) is, for a centrally pivoted pad, the pad concentric with the
-journal: a parallel film, on the edge of cavitation in every cell at once, where the film forces
-have a kink (pressure on one side, none on the other). Newton left to itself converges towards
-that kink (slowly: residuals of 1e-9 of the load take many steps), with the pad floated off its
-pivot (xi < 0) although nothing pulls it there, and finite differences across the kink give
-coefficients that depend on the step. So an unloaded pad is *parked*: seated on its pivot (xi =
-0, where a pad that nothing pulls off stays) with its tilt 0.1 C_b/(R+t) inside its pressureless
-range, where its equations hold identically (F_r = M = f = 0) and its film contributes exactly
-nothing to K and C under any perturbation smaller than that margin; its DOFs leave Newton. A pad
-is declared unloaded when its film load is below 100 tol W_s (or it sits off its pivot) and, at
-zero approach just outside its pressureless range, its film moment turns it back in (the dry edge
-is the stable end of its motion); parked pads that the settled journal wets again, and pressureless
-pads whose dry edge is unstable, get their loaded tilt searched and are re-converged.
+Unloaded pads (p_cav = 0) are parked on their pivots, inside their pressureless range, and leave
+Newton (`tpjb.linear.pad_states`, which derives why).
 An offset pivot's loaded tilt can end in a fold as the journal moves away (the loaded tilt and an
 unstable one merge at a finite load): Newton then stalls and the pads with a stable dry edge are
 parked, lightest first (`snap`). With one loaded, centrally pivoted pad and all others parked, the
@@ -88,6 +68,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from tpjb.linear.bearing_model import BearingForceModel
+from tpjb.linear.newton import NewtonSolver
+from tpjb.linear.pad_states import free_dofs, park_pads, start_pads, unloaded_pads
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing
 from tpjb.nonlinear.errors import InputError, SimulationError
@@ -206,344 +188,6 @@ def sommerfeld_number(bearing: Bearing, speed: float, load: float) -> float:
     return reference_load(bearing, speed) / load if load > 0 else math.inf
 
 
-# ---- Newton --------------------------------------------------------------------------------------
-class _Solver:
-    """Newton iterations on R(q) = Q(q) + W over a subset of the DOFs."""
-
-    def __init__(self, system: BearingForceModel, speed: float, tol: float, max_iter: int,
-                 max_step: float, jac_step: float):
-        self.s = system
-        self.speed = speed
-        self.tol = tol
-        self.max_iter = max_iter
-        self.max_step = max_step
-        self.jac_step = jac_step
-        self.iterations = 0
-        self.evaluations = 0
-        n = system.n_dof
-        self.rscale = np.ones(n)
-        self.rscale[system.delta_index[system.delta_index >= 0]] = system.arm
-
-    @staticmethod
-    def measure(r, free):
-        """Convergence measure of a scaled residual: the larger of the journal load residual's
-        Euclidean norm |sum F + W| / W_s (the quantity of the contract, not its largest component)
-        and the largest pad residual, over the free DOFs."""
-        journal = math.hypot(r[0] if free[0] else 0.0, r[1] if free[1] else 0.0)
-        pads = r[2:][free[2:]]
-        return max(journal, float(np.max(np.abs(pads))) if pads.size else 0.0)
-
-    def residual(self, q, load, w_s):
-        """(scaled residual R_i / (W_s rscale_i), per-pad film output) or (None, out) at contact."""
-        Q, out, status = self.s.generalized_forces(self.speed, q)
-        self.evaluations += 1
-        if status == film.STATUS_CONTACT or not np.all(np.isfinite(Q)):
-            return None, out
-        Q[0] += load[0]
-        Q[1] += load[1]
-        return Q / (w_s * self.rscale), out
-
-    def settle(self, q, load, w_s, free):
-        """Pure Newton first; if it fails, the pseudo-transient start (dt0 = 0) from the same q.
-        Returns (q, converged, max scaled residual) as `newton`."""
-        q1, ok, norm = self.newton(q, load, w_s, free)
-        if not ok:
-            q1, ok, norm = self.newton(q, load, w_s, free, 0.0)
-        return q1, ok, norm
-
-    def newton(self, q, load, w_s, free, dt0=None):
-        """Pseudo-transient Newton on the DOFs where `free` (bool mask).
-
-        Each step solves (C / dt + K) dq = R(q) (implicit Euler of the zero-mass motion
-        C qdot = Q + W, whose rest points are the equilibria; C, K the damping and stiffness of
-        the film plus pivots). dt grows by switched evolution relaxation, dt <- dt |R_old| / |R_new|,
-        so the iteration follows the physical motion into the stable equilibrium (a tilting pad
-        has, besides its loaded tilt, an unloaded tilt with a diverging film and no pressure; a
-        plain Newton start can fall into it) and becomes Newton's method (dt -> inf, quadratic
-        convergence) near it. dt0 = None: pure Newton (dt = inf) with backtracking; dt0 = 0: first
-        dt = 0.1 min_i C_ii / |K_ii| (the fastest relaxation time of the free DOFs / 10), so the first
-        steps follow the motion even where K is indefinite.
-        Returns (q, converged, max scaled residual)."""
-        q = q.copy()
-        r, _ = self.residual(q, load, w_s)
-        if r is None:
-            return q, False, math.inf
-        sc = self.s.scale
-        rs = self.rscale[free]
-        dt = math.inf if dt0 is None else dt0
-        fails = 0
-        for _ in range(self.max_iter):
-            worst = self.measure(r, free)
-            if worst <= self.tol:
-                return q, True, worst
-            self.iterations += 1
-            try:
-                K, C = self.s.derivative_matrices(self.speed, q, rel_step=self.jac_step,
-                                                  velocity=math.isfinite(dt))
-            except SimulationError:                # a perturbation touched: no Jacobian here
-                return q, False, worst
-            self.evaluations += (4 if math.isfinite(dt) else 2) * len(self.s._groups())
-            A = K[np.ix_(free, free)]
-            if dt == 0.0:                          # automatic first step: C/dt dominates K
-                ck = np.abs(np.diag(C)[free]) / np.maximum(np.abs(np.diag(K)[free]), 1e-300)
-                ck = ck[ck > 0]
-                dt = 0.1 * float(np.min(ck)) if ck.size else 1.0 / self.speed
-            if math.isfinite(dt):
-                A = A + C[np.ix_(free, free)] / dt
-            A = A * (sc[free][None, :] / (w_s * rs[:, None]))       # scaled: dR/dz
-            d = np.abs(np.diag(A))
-            A[np.diag_indices_from(A)] += np.where(np.diag(A) < 0, -1.0, 1.0) * 1e-9 * max(
-                float(d.max()), 1e-300)               # Levenberg guard for pressureless pads
-            try:
-                dz = np.linalg.solve(A, r[free])
-            except np.linalg.LinAlgError:
-                return q, False, worst
-            if not np.all(np.isfinite(dz)):
-                return q, False, worst
-            big = float(np.max(np.abs(dz)))
-            if big > self.max_step:
-                dz *= self.max_step / big
-            norm = float(np.linalg.norm(r[free]))
-            alpha = 1.0
-            accepted = False
-            while alpha >= 1.0 / 1024:
-                trial = q.copy()
-                trial[free] += alpha * dz * sc[free]
-                rt, _ = self.residual(trial, load, w_s)
-                if rt is not None:
-                    nt = float(np.linalg.norm(rt[free]))
-                    ok = nt < (1 - 1e-4 * alpha) * norm if not math.isfinite(dt) else nt < 2 * norm
-                    if ok:
-                        accepted = True
-                        break
-                if math.isfinite(dt):
-                    break
-                alpha *= 0.5
-            if not accepted:
-                fails += 1
-                if not math.isfinite(dt) or fails > 8:
-                    return q, False, worst
-                dt *= 0.25
-                continue
-            if math.isfinite(dt):
-                dt = dt * min(max(norm / max(nt, 1e-300), 0.2), 10.0)
-                if dt * self.speed > 1e10:
-                    dt = math.inf
-            q, r = trial, rt
-        worst = self.measure(r, free)
-        return q, worst <= self.tol, worst
-
-
-def _seat_pads(sysm: BearingForceModel, speed: float, q: np.ndarray, out=None) -> np.ndarray:
-    """Pad translations xi_k = f^-1(F_r,k): the approach each pivot takes under its pad's current
-    film load (Hertz: (F_r/K)^(2/3); flexure: F_r/k); pads with F_r <= 0 keep xi. Newton on
-    F_r(xi) - f(xi), a decreasing concave function for a Hertz pivot, then converges monotonically
-    instead of overshooting from the zero-stiffness contact point."""
-    q = q.copy()
-    if sysm.law_code == 2 or not np.any(sysm.xi_index >= 0):
-        return q
-    if out is None:
-        out, status = sysm.film(speed, q)
-        if status == film.STATUS_CONTACT:
-            return q
-    for k, i in enumerate(sysm.xi_index):
-        fr = out[k, film.OUT_FR]
-        if i < 0 or not fr > 0:
-            continue
-        q[i] = (fr / sysm.law_coeff) ** (2.0 / 3.0) if sysm.law_code == 0 else fr / sysm.law_coeff
-    return q
-
-
-# ---- unloaded pads -------------------------------------------------------------------------------
-PARK_MARGIN = 0.1      # tilt margin inside the pressureless range, in units of C_b / (R + t)
-EDGE_PROBE = 1e-3      # tilt probe just outside it (stability of the dry edge), same units
-
-
-def _park(sysm: BearingForceModel, speed: float, q: np.ndarray, pads) -> tuple[np.ndarray, np.ndarray]:
-    """Seat the pads `pads` (indices) on their pivots (xi = 0) with a tilt PARK_MARGIN inside their
-    pressureless range (`BearingForceModel.dry_tilt`). Returns (q, parked bool[n_pads]): a pad counts
-    as parked only if its film is then exactly pressureless (F_r = M = F_x = F_y = 0)."""
-    q = q.copy()
-    s = float(sysm.bearing.rotation)
-    margin = PARK_MARGIN * sysm.clearance / sysm.arm
-    for k in pads:
-        if sysm.xi_index[k] >= 0:
-            q[sysm.xi_index[k]] = 0.0
-        q[sysm.delta_index[k]] = sysm.dry_tilt(q, k) - s * margin
-    out, _ = sysm.film(speed, q)                 # per pad: a touching pad has NaN forces
-    parked = np.zeros(sysm.n_pads, dtype=bool)
-    idx = np.asarray(list(pads), dtype=np.int64)
-    forces = out[idx][:, [film.OUT_FR, film.OUT_M, film.OUT_FX, film.OUT_FY]]
-    parked[idx[np.all(forces == 0.0, axis=1)]] = True
-    return q, parked
-
-
-def _unloaded(sysm: BearingForceModel, speed: float, q: np.ndarray, w_s: float, tol: float,
-              exclude: np.ndarray, any_load: bool = False) -> np.ndarray:
-    """Pads of a converged q that carry (almost) nothing and have no loaded equilibrium on their pivot.
-
-    Only with p_cav = 0 (a film that cannot pull): a pad whose film load is below 100 tol W_s, or
-    that sits off its pivot (xi < 0, which only a zero film load allows), is tested at zero approach
-    (xi = 0) just outside its pressureless range (tilt EDGE_PROBE C_b/(R+t) into the wedge): if its
-    film moment there turns it back into that range (s M <= 0, s the rotation sign) or the film is
-    still pressureless, the dry edge is the stable end of its motion and the pad is unloaded. A pad
-    whose moment turns it into the wedge has a loaded tilt and is left to Newton. any_load: test
-    every pad whatever its load (the candidates for a snap off a folded loaded tilt). Returns
-    bool[n_pads].
-    """
-    n = sysm.n_pads
-    res = np.zeros(n, dtype=bool)
-    if sysm.bearing.film_cavitation_pressure != 0.0 or not np.any(sysm.delta_index >= 0):
-        return res
-    out, status = sysm.film(speed, q)
-    if status == film.STATUS_CONTACT:
-        return res
-    xi, _ = sysm.pad_positions(q)
-    cand = [k for k in range(n) if sysm.delta_index[k] >= 0 and not exclude[k]
-            and (any_load or out[k, film.OUT_FR] <= 100.0 * tol * w_s or xi[k] < 0.0)]
-    if not cand:
-        return res
-    s = float(sysm.bearing.rotation)
-    probe = q.copy()
-    for k in cand:
-        if sysm.xi_index[k] >= 0:
-            probe[sysm.xi_index[k]] = 0.0
-        probe[sysm.delta_index[k]] = sysm.dry_tilt(probe, k) + s * EDGE_PROBE * sysm.clearance / sysm.arm
-    po, _ = sysm.film(speed, probe)              # pads are independent: a pad that touches at
-    for k in cand:                               # zero approach (NaN forces) is not unloaded
-        res[k] = po[k, film.OUT_FR] == 0.0 or s * po[k, film.OUT_M] <= 0.0
-    return res
-
-
-def _free_mask(sysm: BearingForceModel, parked: np.ndarray) -> np.ndarray:
-    """DOF mask of everything but the parked pads' DOFs."""
-    free = np.ones(sysm.n_dof, dtype=bool)
-    for k in np.flatnonzero(parked):
-        for idx in (sysm.xi_index[k], sysm.delta_index[k]):
-            if idx >= 0:
-                free[idx] = False
-    return free
-
-
-def _start_pads(sysm: BearingForceModel, speed: float, q: np.ndarray, step: float = 0.05,
-                max_steps: int = 60, refine: int = 30, pads: np.ndarray | None = None) -> np.ndarray:
-    """Pads near their *stable* loaded equilibrium at fixed journal (the start of Newton).
-
-    A pivoted pad's film moment M(delta) has, besides the loaded root where M falls through zero
-    (dM/ddelta < 0: a stable tilt), an unloaded range of tilts where the film diverges everywhere
-    and M = F_r = 0 identically; Newton from delta = 0 can converge there. So each pad's tilt is
-    moved in the direction of its moment (the way the pad would rotate) in steps of
-    `step` C_b/(R+t) until M changes sign, with xi re-seated on the pivot at every step; the
-    bracket is then narrowed by regula falsi (Illinois). All pads move together (one film
-    evaluation per step). pads: bool[n_pads], the pads whose tilt is searched (default: all).
-    Returns the new q (pads with a locked tilt are only seated)."""
-    q = _seat_pads(sysm, speed, q)
-    di = sysm.delta_index
-    tilt = np.flatnonzero((di >= 0) & (True if pads is None else pads))
-    if tilt.size == 0:
-        return q
-    h0 = step * sysm.clearance / sysm.arm
-
-    def moments(qq):
-        out, status = sysm.film(speed, qq)
-        return out, status
-
-    out, status = moments(q)
-    if status == film.STATUS_CONTACT:
-        return q
-    # Pads without any pressure: tilt towards the converging wedge (ccw for rotation +1) until the
-    # film carries load; a pad that cannot be loaded stays at the edge of its pressureless range
-    # (the limit of the loaded branch as its load -> 0).
-    dry = np.flatnonzero(out[tilt, film.OUT_FR] == 0.0)
-    if dry.size:
-        dstep = sysm.bearing.rotation * h0
-        for _ in range(max_steps):
-            trial = q.copy()
-            trial[di[tilt[dry]]] += dstep
-            o2, st2 = moments(trial)
-            if st2 == film.STATUS_CONTACT:
-                break
-            wet = o2[tilt[dry], film.OUT_FR] > 0.0
-            q[di[tilt[dry[~wet]]]] = trial[di[tilt[dry[~wet]]]]
-            keep = wet & (o2[tilt[dry], film.OUT_M] * sysm.bearing.rotation > 0.0)
-            q[di[tilt[dry[keep]]]] = trial[di[tilt[dry[keep]]]]
-            late = dry[wet & ~keep]               # stepped over a narrow loaded window?
-            for frac in np.linspace(0.0625, 0.9375, 15):
-                if late.size == 0:
-                    break
-                t2 = q.copy()
-                t2[di[tilt[late]]] += frac * dstep
-                o3, st3 = moments(t2)
-                if st3 == film.STATUS_CONTACT:
-                    break
-                hit = (o3[tilt[late], film.OUT_FR] > 0.0) & (
-                    o3[tilt[late], film.OUT_M] * sysm.bearing.rotation > 0.0)
-                q[di[tilt[late[hit]]]] = t2[di[tilt[late[hit]]]]
-                late = late[~hit]
-            dry = dry[~wet]
-            if dry.size == 0:
-                break
-        q = _seat_pads(sysm, speed, q)
-        out, status = moments(q)
-        if status == film.STATUS_CONTACT:
-            return q
-    m0 = out[tilt, film.OUT_M].copy()
-    direction = np.where(m0 >= 0.0, 1.0, -1.0)
-    lo = q[di[tilt]].copy()                       # last tilt with the starting sign
-    m_lo = m0.copy()
-    hi = lo.copy()
-    m_hi = m0.copy()
-    found = m0 == 0.0
-    h = np.full(tilt.size, h0)
-    for _ in range(max_steps):
-        if np.all(found):
-            break
-        trial = q.copy()
-        cand = np.where(found, hi, lo + direction * h)
-        trial[di[tilt]] = cand
-        out, status = moments(trial)
-        if status == film.STATUS_CONTACT:
-            h = np.where(found, h, 0.5 * h)
-            continue
-        m = out[tilt, film.OUT_M]
-        crossed = ~found & (np.sign(m) != np.sign(m0)) & (m != 0.0)
-        hi = np.where(crossed, cand, hi)
-        m_hi = np.where(crossed, m, m_hi)
-        dried = ~found & (m == 0.0)               # ran into the pressureless range: stop at its edge
-        hi = np.where(dried, lo, hi)
-        m_hi = np.where(dried, m_lo, m_hi)
-        found |= dried
-        moved = ~found & ~crossed
-        lo = np.where(moved, cand, lo)
-        m_lo = np.where(moved, m, m_lo)
-        found |= crossed
-        q = _seat_pads(sysm, speed, trial, out)
-        q[di[tilt]] = np.where(found, lo, cand)
-    if not np.all(found):
-        return q
-    side = np.zeros(tilt.size)
-    for _ in range(refine):                       # Illinois regula falsi on every pad at once
-        den = m_hi - m_lo
-        mid = np.where(den != 0.0, hi - m_hi * (hi - lo) / np.where(den != 0, den, 1.0),
-                       0.5 * (lo + hi))
-        trial = q.copy()
-        trial[di[tilt]] = mid
-        out, status = moments(trial)
-        if status == film.STATUS_CONTACT:
-            break
-        m = out[tilt, film.OUT_M]
-        same_lo = np.sign(m) == np.sign(m_lo)
-        lo = np.where(same_lo, mid, lo)
-        m_lo = np.where(same_lo, m, np.where(side == 1, 0.5 * m_lo, m_lo))
-        hi = np.where(~same_lo, mid, hi)
-        m_hi = np.where(~same_lo, m, np.where(side == -1, 0.5 * m_hi, m_hi))
-        side = np.where(same_lo, -1, 1)
-        q = _seat_pads(sysm, speed, trial, out)
-        if np.all(np.abs(hi - lo) < 1e-6 * h0):
-            break
-    return q
-
-
 def _as_load(load) -> np.ndarray:
     try:
         w = np.asarray(load, dtype=float).reshape(-1)
@@ -627,7 +271,7 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
     w_abs = float(math.hypot(*w))
     w_ref = reference_load(bearing, speed)
     w_s = w_abs if w_abs >= 1e-6 * w_ref else 1e-6 * w_ref
-    solver = _Solver(sysm, float(speed), tol, max_iter, max_step, jac_step)
+    solver = NewtonSolver(sysm, float(speed), tol, max_iter, max_step, jac_step)
     calls0 = sysm.film_calls
     n = sysm.n_dof
     pads_only = np.ones(n, dtype=bool)
@@ -648,23 +292,23 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
         # pivot's loaded tilt can end in a fold, from which the pad snaps to its dry edge).
         # A warm start (pad states given) keeps its loaded pads as they are and searches only the
         # tilts of pressureless ones: re-seating a loaded pad on a pivot softer than its film at
-        # a new tilt (`_start_pads`) can throw it far off (a fixed-point step that diverges).
+        # a new tilt (`start_pads`) can throw it far off (a fixed-point step that diverges).
         none = np.zeros(sysm.n_pads, dtype=bool)
         warm = bool(np.any(q0[2:] != 0))
-        pre = _unloaded(sysm, float(speed), q0, w_s, tol, none) if warm else none
+        pre = unloaded_pads(sysm, float(speed), q0, w_s, tol, none) if warm else none
         if np.any(pre):
-            q0, pre = _park(sysm, float(speed), q0, np.flatnonzero(pre))
+            q0, pre = park_pads(sysm, float(speed), q0, np.flatnonzero(pre))
         search = ~pre
         if warm:
             o0, st0 = sysm.film(float(speed), q0)
             if st0 != film.STATUS_CONTACT:
                 search &= o0[:, film.OUT_FR] == 0.0
-        qa = _start_pads(sysm, float(speed), q0, pads=search) if np.any(search) else q0.copy()
-        parked = _unloaded(sysm, float(speed), qa, w_s, tol, pre)
+        qa = start_pads(sysm, float(speed), q0, pads=search) if np.any(search) else q0.copy()
+        parked = unloaded_pads(sysm, float(speed), qa, w_s, tol, pre)
         if np.any(parked):
-            qa, parked = _park(sysm, float(speed), qa, np.flatnonzero(parked))
+            qa, parked = park_pads(sysm, float(speed), qa, np.flatnonzero(parked))
         parked |= pre
-        free = _free_mask(sysm, parked)
+        free = free_dofs(sysm, parked)
         if np.any(pads_only & free):
             qp, okp, _ = solver.newton(qa, lam * w, w_s, pads_only & free)
             if okp:
@@ -688,8 +332,8 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
         # load with a component along it has no equilibrium with this set of loaded pads: the
         # journal slides (the pad following) until a pressureless pad acquires a loaded tilt.
         # Follow that motion: step along the null vector, in the direction of the unbalanced force,
-        # until a parked pad's dry edge turns unstable (`_unloaded`), then release it and Newton.
-        free = _free_mask(sysm, parked)
+        # until a parked pad's dry edge turns unstable (`unloaded_pads`), then release it and Newton.
+        free = free_dofs(sysm, parked)
         if np.all(free[2:]) and not np.any(parked):
             return qa, False, math.inf, parked
         try:
@@ -714,13 +358,13 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
             _, status = sysm.film(float(speed), trial)
             if status == film.STATUS_CONTACT:
                 break
-            still = _unloaded(sysm, float(speed), trial, w_s, tol, ~parked, any_load=True)
+            still = unloaded_pads(sysm, float(speed), trial, w_s, tol, ~parked, any_load=True)
             q = trial
             release = parked & ~still
             if np.any(release):
                 keep = parked & ~release
-                q = _start_pads(sysm, float(speed), q, pads=release)
-                fr = _free_mask(sysm, keep)
+                q = start_pads(sysm, float(speed), q, pads=release)
+                fr = free_dofs(sysm, keep)
                 q1, ok, norm = solver.settle(q, lam * w, w_s, fr)
                 return (q1, True, norm, keep) if ok else (qa, False, norm, parked)
         return qa, False, math.inf, parked
@@ -732,29 +376,29 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
         out, status = sysm.film(float(speed), qa)
         if status == film.STATUS_CONTACT:
             return qa, False, math.inf, parked
-        cand = _unloaded(sysm, float(speed), qa, w_s, tol, parked, any_load=True)
+        cand = unloaded_pads(sysm, float(speed), qa, w_s, tol, parked, any_load=True)
         order = [k for k in np.argsort(out[:, film.OUT_FR]) if cand[k]]
         trial_parked = parked.copy()
         q, ok, norm = qa, False, math.inf
         for k in order:
-            qk, now = _park(sysm, float(speed), q, [k])
+            qk, now = park_pads(sysm, float(speed), q, [k])
             if not now[k]:
                 continue
             trial_parked |= now
             q = qk
-            free = _free_mask(sysm, trial_parked)
+            free = free_dofs(sysm, trial_parked)
             q1, ok, norm = solver.settle(q, lam * w, w_s, free)
             if ok:
                 return q1, True, norm, trial_parked
         return qa, False, norm, parked
 
     def settle_unloaded(q, lam, parked):
-        # Unloaded pads (p_cav = 0, `_unloaded`): seated on their pivots inside their pressureless
+        # Unloaded pads (p_cav = 0, `unloaded_pads`): seated on their pivots inside their pressureless
         # range and taken out of Newton (their equations then hold identically, F_r = M = f = 0),
         # the rest re-converged. A parked pad that the settled journal wets again, and a free pad
         # left without pressure whose dry edge is unstable (its moment turns it into the wedge:
         # it has a loaded tilt; pressureless pads do not feel the journal move, so Newton alone
-        # never finds it), get their loaded tilt searched (`_start_pads`), once each.
+        # never finds it), get their loaded tilt searched (`start_pads`), once each.
         parked = parked.copy()
         tried = np.zeros(sysm.n_pads, dtype=bool)
         tilting = sysm.delta_index >= 0
@@ -768,32 +412,32 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
             again = np.zeros(sysm.n_pads, dtype=bool)
             q_before = q
             if np.any(wet):                      # re-park where the dry edge is still stable
-                stable = wet & _unloaded(sysm, float(speed), q, w_s, tol, ~wet, any_load=True)
+                stable = wet & unloaded_pads(sysm, float(speed), q, w_s, tol, ~wet, any_load=True)
                 if np.any(stable):
-                    q, again = _park(sysm, float(speed), q, np.flatnonzero(stable))
+                    q, again = park_pads(sysm, float(speed), q, np.flatnonzero(stable))
                     wet &= ~again
-            new = _unloaded(sysm, float(speed), q, w_s, tol, parked)
+            new = unloaded_pads(sysm, float(speed), q, w_s, tol, parked)
             restart = ((tilting & (fr == 0.0) & ~parked & ~new) | wet) & ~tried
             if not np.any(new) and not np.any(restart) and not np.any(again):
                 break
             if np.any(new):
-                q, now = _park(sysm, float(speed), q, np.flatnonzero(new))
+                q, now = park_pads(sysm, float(speed), q, np.flatnonzero(new))
                 parked |= now
                 if not np.any(now) and not np.any(restart) and not np.any(again):
                     break
             if np.any(restart):
                 parked &= ~restart
                 tried |= restart
-                q = _start_pads(sysm, float(speed), q, pads=restart)
-            free = _free_mask(sysm, parked)
+                q = start_pads(sysm, float(speed), q, pads=restart)
+            free = free_dofs(sysm, parked)
             q1, ok, norm = solver.settle(q, lam * w, w_s, free)
             if not ok and np.any(again) and not np.any(tried & again):
                 # Re-parked pads the journal cannot settle without: search their loaded tilts
                 # instead (once), from the state before the re-park.
                 parked &= ~again
                 tried |= again
-                q = _start_pads(sysm, float(speed), q_before, pads=again)
-                free = _free_mask(sysm, parked)
+                q = start_pads(sysm, float(speed), q_before, pads=again)
+                free = free_dofs(sysm, parked)
                 q1, ok, norm = solver.settle(q, lam * w, w_s, free)
             if not ok:
                 return q1, False, norm
