@@ -21,7 +21,7 @@ import math
 import numpy as np
 import pytest
 
-from tpjb.linear.bearing_model import BearingSystem as LinearSystem
+from tpjb.linear.bearing_model import BearingForceModel as LinearSystem
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing, Lubricant, ModelOptions, Pivot
 from tpjb.nonlinear.errors import InputError
