@@ -58,7 +58,7 @@ from tpjb.linear.coefficients import coupled_dofs, reduced_impedance
 from tpjb.linear.rotordynamics import (CampbellResult, LinearSystem, build_system, campbell_loop,
                                        state_matrix, static_loads)
 from tpjb.linear.statespace import (UnbalanceResponse, _check_unbalances, _input_phasor, force_input,
-                                    output_index, output_matrix)
+                                    output_matrix, response_from_outputs)
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import pad_housing_mass
 from tpjb.nonlinear.rotor import Machine
@@ -389,7 +389,6 @@ def unbalance_response_pad_dofs(machine: Machine, unbalances, speeds, models: Be
     sense = turning_sense(machine)
     stations = sorted({u.station for u in ub})
     u0 = _input_phasor(ub, stations)
-    idx = output_index(sysm)
     nb = len(sysm.layout.relative)
     n_out = output_matrix(sysm).shape[0]
     Y = np.zeros((sp.size, n_out), dtype=complex)
@@ -408,9 +407,4 @@ def unbalance_response_pad_dofs(machine: Machine, unbalances, speeds, models: Be
             Y[i] = padded_output_matrix(psys) @ np.concatenate([Q, 1j * w * Q])
         for b, (T, bd) in enumerate(zip(psys.transforms, psys.bearings)):
             load[i, b] = bd.impedance(1j * w)[:2] @ (T @ Q)
-    rel = Y[:, idx["relative"]].reshape(sp.size, nb, 2)
-    return UnbalanceResponse(
-        speeds=sp, bearings=sysm.layout.names, relative=rel,
-        housing=Y[:, idx["housing"]].reshape(sp.size, nb, 2), load=load,
-        casing=Y[:, idx["casing"]] if "casing" in idx else None,
-        stations=Y[:, idx["stations"]].reshape(sp.size, -1, 2), method=f"pad-dofs/{method}")
+    return response_from_outputs(sysm, sp, Y, load, f"pad-dofs/{method}")

@@ -253,14 +253,23 @@ def unbalance_response(machine: Machine, unbalances, speeds, coefficients=None, 
             M, C, K = sysm.matrices(w, pairs)
             q = np.linalg.solve(K - w**2 * M + 1j * w * C, S @ (u0 * w**2))
             Y[i] = Cy @ np.concatenate([q, 1j * w * q])
-    idx = output_index(sysm)
-    rel = Y[:, idx["relative"]].reshape(sp.size, nb, 2)
+    rel = Y[:, output_index(sysm)["relative"]].reshape(sp.size, nb, 2)
     load = np.empty_like(rel)
     for i in range(sp.size):
         for b, zb in enumerate(loads_pairs[i]):
             load[i, b] = zb @ rel[i, b]
+    return response_from_outputs(sysm, sp, Y, load, method)
+
+
+def response_from_outputs(sysm: LinearSystem, speeds: np.ndarray, Y: np.ndarray, load: np.ndarray,
+                          method: str) -> UnbalanceResponse:
+    """UnbalanceResponse from the output phasors Y (n_speeds, n_outputs) in the rows of
+    `output_matrix(sysm)` and the bearing load phasors load (n_speeds, n_b, 2)."""
+    idx = output_index(sysm)
+    nb = len(sysm.layout.relative)
+    n = speeds.size
     return UnbalanceResponse(
-        speeds=sp, bearings=sysm.layout.names, relative=rel,
-        housing=Y[:, idx["housing"]].reshape(sp.size, nb, 2), load=load,
+        speeds=speeds, bearings=sysm.layout.names, relative=Y[:, idx["relative"]].reshape(n, nb, 2),
+        housing=Y[:, idx["housing"]].reshape(n, nb, 2), load=load,
         casing=Y[:, idx["casing"]] if "casing" in idx else None,
-        stations=Y[:, idx["stations"]].reshape(sp.size, -1, 2), method=method)
+        stations=Y[:, idx["stations"]].reshape(n, -1, 2), method=method)
