@@ -10,7 +10,7 @@ counter-clockwise about +z), C_r the rotor's modal damping (`modal_damping_matri
 (housing, casing) matrices C_s, K_s and bearings C_b, K_b = sum_b D_b^T (C_b, K_b) D_b
 (`tpjb.nonlinear.supports`).
 
-Bearing coefficients are given as in `tpjb.nonlinear.supports.bearing_coefficients`: None (the
+Bearing coefficients are given as in `tpjb.nonlinear.supports.coefficient_pairs`: None (the
 constant values of the case), one (K, C) per bearing, a dict by bearing name, or a callable
 speed [rad/s] -> list of (K 2x2, C 2x2) per bearing (the hook for the linear bearing model: its
 synchronously reduced K(omega), C(omega) evaluated at omega = Omega).
@@ -42,7 +42,7 @@ from scipy.linalg import eig, eigh
 
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import Machine, assemble, expand_planar, modal_damping_matrix
-from tpjb.nonlinear.supports import (SupportLayout, assemble_supports, bearing_coefficients,
+from tpjb.nonlinear.supports import (SupportLayout, assemble_supports, coefficient_pairs,
                                      bearing_matrices)
 
 
@@ -68,7 +68,7 @@ class LinearSystem:
         return self.M, self.C + cb + speed * self.G, self.K + kb
 
     def pairs(self, speed: float, coefficients=None) -> list:
-        return bearing_coefficients(self.machine, speed, coefficients)
+        return coefficient_pairs(self.machine, speed, coefficients)
 
 
 def without_supports(machine: Machine) -> Machine:
@@ -107,7 +107,7 @@ def _stiffness_pairs(machine: Machine, bearing_stiffness) -> list:
     both directions, a sequence per bearing (scalar, (kxx, kyy) or 2x2), or a dict by name."""
     names = [b.name for b in machine.bearings]
     if bearing_stiffness is None:
-        return [(k, np.zeros((2, 2))) for k, _ in bearing_coefficients(machine, 0.0, None)]
+        return [(k, np.zeros((2, 2))) for k, _ in coefficient_pairs(machine, 0.0, None)]
     if np.ndim(bearing_stiffness) == 0 and not isinstance(bearing_stiffness, dict):
         spec = [bearing_stiffness] * len(names)
     elif isinstance(bearing_stiffness, dict):
@@ -126,7 +126,7 @@ def _stiffness_pairs(machine: Machine, bearing_stiffness) -> list:
                 raise InputError(f"bearing {n!r} stiffness", k, ">= 0 N/m")
             k = (float(k), float(k))
         out.append((k, (0.0, 0.0)))
-    return bearing_coefficients(machine, 0.0, out)
+    return coefficient_pairs(machine, 0.0, out)
 
 
 @dataclass(frozen=True)
@@ -571,16 +571,24 @@ class StaticResult:
                 "journal_relative_m": self.journal_relative.tolist()}
 
 
-def static_loads(machine: Machine, bearing_stiffness=None, supports: bool = False) -> StaticResult:
-    """Gravity statics of rotor on bearing springs: (K + K_b) q = f_gravity, bearing load
-    L_b = K_b D_b q (so that sum_b L_b = total rotor weight vector (0, -m g)). With two bearings the
-    loads do not depend on the stiffness values (statically determinate); stiffness spec as in
-    `undamped_modes` (None: the case's constant stiffness). Only the rotor weight is applied
-    (housing and casing weight go straight to ground)."""
+def static_loads(machine: Machine, bearing_stiffness=None, supports: bool = False,
+                 point_loads: dict | None = None) -> StaticResult:
+    """Gravity statics of rotor on bearing springs: (K + K_b) q = f_gravity + f_point, bearing load
+    L_b = K_b D_b q (so that sum_b L_b = total rotor weight vector (0, -m g) plus the point loads).
+    With two bearings the loads do not depend on the stiffness values (statically determinate);
+    stiffness spec as in `undamped_modes` (None: the case's constant stiffness). Only the rotor
+    weight is applied (housing and casing weight go straight to ground). point_loads: optional
+    {station index: (f_x, f_y)} [N] extra forces on the rotor (e.g. (0, -W) for a weight W)."""
     sysm = build_system(machine, rotor_damping=0.0, supports=supports)
     pairs = _stiffness_pairs(sysm.machine, bearing_stiffness)
     kb, _ = bearing_matrices(sysm.layout, pairs)
-    q = np.linalg.solve(sysm.K + kb, sysm.gravity)
+    f = sysm.gravity.copy()
+    for station, (fx, fy) in (point_loads or {}).items():
+        if not 0 <= int(station) < machine.rotor.n_stations:
+            raise InputError("point load station", station, f"0 <= station < {machine.rotor.n_stations}")
+        f[4 * int(station)] += fx                 # rotor DOFs (x, y, theta_x, theta_y) per station
+        f[4 * int(station) + 1] += fy
+    q = np.linalg.solve(sysm.K + kb, f)
     rel = np.array([D @ q for D in sysm.layout.relative])
     loads = np.array([k @ r for (k, _), r in zip(pairs, rel)])
     return StaticResult(deflection=q, bearing_loads=loads, journal_relative=rel, bearings=sysm.layout.names)

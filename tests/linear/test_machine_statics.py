@@ -6,13 +6,14 @@ import numpy as np
 import pytest
 
 from tpjb.linear.machine_statics import jacobian_modes, position_rows, solve_machine_statics
+from tpjb.linear.statespace import unbalance_at
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.machine_system import MachineSystem
 from tpjb.nonlinear.runs import run_machine
-from tpjb.validation.transient_setup import (MACHINE_TOLERANCE, machine_linear_start,
-                                             machine_system, unbalance_at, machine_case)
+from tpjb.reference.units import OZ_IN, RPM, STANDARD_GRAVITY
+from tpjb.validation.pipeline.machine_runs import (MACHINE_TOLERANCE, machine_case,
+                                                   machine_linear_start, machine_system)
 
-RPM = math.pi / 30.0
 
 
 @pytest.fixture(scope="module")
@@ -79,7 +80,7 @@ def test_unstable_equilibrium_is_found_and_unstable():
 
 def test_statics_refuse_a_system_with_unbalance():
     c = machine_case("compressor_alternate")
-    ms = machine_system("compressor_alternate", 6300 * RPM, (unbalance_at(c, 1e-3),))
+    ms = machine_system("compressor_alternate", 6300 * RPM, (unbalance_at(c.machine, "impeller", 1e-3),))
     with pytest.raises(InputError, match="unbalances"):
         solve_machine_statics(ms, np.zeros(ms.layout.size))
 
@@ -87,7 +88,7 @@ def test_statics_refuse_a_system_with_unbalance():
 def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic():
     """The synchronous start (transient's own Jacobian, one complex solve) against the linear
     pad-DOF unbalance response (separate route: bearing-by-bearing perturbation, full FE rotor):
-    journal amplitudes within 2 % (the issue's linear-vs-nonlinear bound; modal truncation at
+    journal amplitudes within 2 % (the linear-vs-nonlinear study's amplitude tolerance; modal truncation at
     80 x speed holds the journal response to 1 %). Then one revolution of the nonlinear transient
     from it returns to it within 2 % of the orbit size (0.7 oz in keeps the orbit below 1 % of
     C_b, where the nonlinearity is ~1e-3), while a start from rest misses by the orbit size."""
@@ -96,7 +97,7 @@ def test_synchronous_state_matches_the_linear_pad_dof_response_and_is_periodic()
 
     w = 6300 * RPM
     c = machine_case("compressor_alternate")
-    u = unbalance_at(c, 0.7 * 0.0254 * 0.028349523125)       # 0.7 oz in
+    u = unbalance_at(c.machine, "impeller", 0.7 * OZ_IN)       # 0.7 oz in
     ms = machine_system("compressor_alternate", w, (u,), cutoff_factor=80.0)
     bal = machine_system("compressor_alternate", w, (), cutoff_factor=80.0)
     eq = solve_machine_statics(bal, machine_linear_start(bal, w))
@@ -137,7 +138,7 @@ def test_linear_statics_with_pad_weight_match_the_machine_newton_statics(alterna
     jt = ms.journal_positions(res.y)
     for b, (sup, load) in enumerate(zip(ms.machine.bearings, loads)):
         C = sup.bearing.set_clearance
-        with_w = solve_equilibrium(sup.bearing, 6300 * RPM, load, pad_gravity=9.80665)
+        with_w = solve_equilibrium(sup.bearing, 6300 * RPM, load, pad_gravity=STANDARD_GRAVITY)
         without = solve_equilibrium(sup.bearing, 6300 * RPM, load)
         assert np.max(np.abs(with_w.journal - jt[b])) <= 1e-5 * C
         assert np.max(np.abs(without.journal - jt[b])) > 1e-5 * C
