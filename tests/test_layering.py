@@ -29,7 +29,8 @@ VALIDATION_ALLOWED = {
     "plots": MODELS | {"tpjb.validation.plots"},
     "cli": MODELS | {"tpjb.validation.cli", "tpjb.validation.registry", "tpjb.validation.report",
                      "tpjb.validation.pipeline", "tpjb.validation.plots"},
-    "registry.py": {"tpjb.validation.studies"},     # the package only, to discover its modules
+    # the studies package only, to discover its modules; the error type of bad extras
+    "registry.py": {"tpjb.validation.studies", "tpjb.nonlinear.errors"},
     "report.py": MODELS | {"tpjb.validation.registry"},
     "studies": MODELS | {"tpjb.validation.studies", "tpjb.validation.registry",
                          "tpjb.validation.pipeline", "tpjb.validation.calibration",

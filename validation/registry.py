@@ -7,6 +7,12 @@ comparing every metric against its tolerance inside the study (`check`), and the
 tolerance stated in the study's docstring. `available()` imports every module below `studies/`
 (and nothing else) and lists what registered; `run_study` runs one, turning a crash into a failed
 result with status "error".
+
+Beside its software verdict a study may return structured comparisons with the paper, which the
+report gathers into its summary: `PaperCheck`s (a statement of the paper judged against the model:
+"agrees", "disagrees" or "not evaluable", with the numbers it rests on) and `CalibrationRow`s (a
+calibration target: the paper's value, the model's value per reading of the inputs, the residual).
+They are findings, not pass/fail: a study can pass while a check disagrees.
 """
 
 from __future__ import annotations
@@ -17,9 +23,122 @@ import pkgutil
 import time
 import traceback
 from dataclasses import dataclass, field
-from typing import Callable
+from typing import Callable, Mapping
+
+from tpjb.nonlinear.errors import InputError
 
 STATUSES = ("passed", "failed", "error")
+VERDICTS = ("agrees", "disagrees", "not evaluable")
+
+
+def _number(value, field_name: str) -> float:
+    """float(value) for a real number (bool, int, float, NumPy scalar; NaN and inf allowed: a
+    number that could not be computed); InputError for anything else (text, None, arrays)."""
+    if hasattr(value, "item") and getattr(value, "shape", None) == ():
+        value = value.item()
+    if isinstance(value, (bool, int, float)):
+        return float(value)
+    raise InputError(field_name, value, "a real number (units in the name)")
+
+
+def _text(value, field_name: str, allow_empty: bool = False) -> str:
+    if not isinstance(value, str) or not (allow_empty or value.strip()):
+        raise InputError(field_name, value, "a non-empty string" if not allow_empty else "a string")
+    return value
+
+
+def _verdict(value, field_name: str) -> str:
+    if value not in VERDICTS:
+        raise InputError(field_name, value, f"one of {', '.join(repr(v) for v in VERDICTS)}")
+    return value
+
+
+@dataclass(frozen=True)
+class PaperCheck:
+    """One statement of the paper judged against the model (not a software pass/fail).
+
+    name: short identifier ("alternate-critical-stationary"); statement: the paper's claim in
+    words; verdict: "agrees", "disagrees" or "not evaluable" (e.g. the runs it needs stopped);
+    numbers: name -> value the verdict rests on, the unit in the name ("critical_5ozin_rpm": 3120.0;
+    NaN for a number that could not be computed); reason: why this verdict, in one or two sentences.
+    Invalid fields raise InputError. `to_dict()` is the JSON form (non-finite numbers -> None).
+    """
+
+    name: str
+    statement: str
+    verdict: str
+    numbers: Mapping[str, float] = field(default_factory=dict)
+    reason: str = ""
+
+    def __post_init__(self):
+        _text(self.name, "check.name")
+        _text(self.statement, f"check {self.name!r}: statement")
+        _verdict(self.verdict, f"check {self.name!r}: verdict")
+        _text(self.reason, f"check {self.name!r}: reason", allow_empty=True)
+        if not isinstance(self.numbers, Mapping):
+            raise InputError(f"check {self.name!r}: numbers", self.numbers,
+                             "a mapping name -> number")
+        object.__setattr__(self, "numbers", {
+            _text(k, f"check {self.name!r}: numbers key"):
+                _number(v, f"check {self.name!r}: numbers[{k!r}]")
+            for k, v in self.numbers.items()})
+
+    def to_dict(self) -> dict:
+        return _json_safe({"name": self.name, "statement": self.statement,
+                           "verdict": self.verdict, "numbers": dict(self.numbers),
+                           "reason": self.reason})
+
+
+@dataclass(frozen=True)
+class CalibrationRow:
+    """One row of the calibration table: a target from the paper and how near the model gets.
+
+    item: what is compared, with its unit ("C3 impeller-end dynamic load change [%]"); statement:
+    the paper's claim in words; paper: its value as printed (a number, or text for a range or a
+    qualitative claim: "4000-4300 rpm", "stable through 6930 rpm"); model: reading of the inputs ->
+    the model's value for it (number or text; e.g. {"calibrated": -45.1, "before calibration":
+    -7.2}); residual: reading -> model minus paper, or the distance to the printed range, in the
+    item's unit (readings a subset of model's; absent where not computable); verdict: "agrees",
+    "disagrees" or "not evaluable", for the reading the case files use. Invalid fields raise
+    InputError. `to_dict()` is the JSON form (non-finite numbers -> None).
+    """
+
+    item: str
+    statement: str
+    paper: float | str
+    model: Mapping[str, float | str]
+    residual: Mapping[str, float] = field(default_factory=dict)
+    verdict: str = "not evaluable"
+
+    def __post_init__(self):
+        _text(self.item, "calibration.item")
+        where = f"calibration {self.item!r}"
+        _text(self.statement, f"{where}: statement")
+        paper = self.paper if isinstance(self.paper, str) else _number(self.paper, f"{where}: paper")
+        object.__setattr__(self, "paper", paper)
+        for name in ("model", "residual"):
+            if not isinstance(getattr(self, name), Mapping):
+                raise InputError(f"{where}: {name}", getattr(self, name),
+                                 "a mapping reading -> value")
+        model = {_text(k, f"{where}: model key"):
+                 (v if isinstance(v, str) else _number(v, f"{where}: model[{k!r}]"))
+                 for k, v in self.model.items()}
+        if not model:
+            raise InputError(f"{where}: model", self.model, "at least one reading")
+        residual = {}
+        for k, v in self.residual.items():
+            if k not in model:
+                raise InputError(f"{where}: residual key", k,
+                                 f"a reading of model ({', '.join(model)})")
+            residual[k] = _number(v, f"{where}: residual[{k!r}]")
+        object.__setattr__(self, "model", model)
+        object.__setattr__(self, "residual", residual)
+        _verdict(self.verdict, f"{where}: verdict")
+
+    def to_dict(self) -> dict:
+        return _json_safe({"item": self.item, "statement": self.statement, "paper": self.paper,
+                           "model": dict(self.model), "residual": dict(self.residual),
+                           "verdict": self.verdict})
 
 
 @dataclass
@@ -33,8 +152,12 @@ class StudyResult:
     reason; status: "passed", "failed" (a metric outside its tolerance) or "error" (the study
     raised; message holds the traceback), derived from `passed` unless given; seconds: wall time;
     data: the study's own typed result (a dataclass of the study module) that its figures are drawn
-    from, None for studies whose figures read `table`. `to_dict()` is the JSON form (`tpjb validate
-    --json`); `data` is not part of it (the table carries the same numbers).
+    from, None for studies whose figures read `table`. checks: `PaperCheck`s, the paper's
+    statements judged against the model; calibration: `CalibrationRow`s (both default empty;
+    mappings with the same fields are converted). cases: names of the built-in case files the
+    study read (`tpjb validate` adds the ones it saw read; a study may list them itself).
+    `to_dict()` is the JSON form (`tpjb validate --json`); `data` is not part of it (the table
+    carries the same numbers).
     """
 
     name: str
@@ -48,12 +171,19 @@ class StudyResult:
     targets: dict[str, float] = field(default_factory=dict)
     status: str = ""
     data: object = field(default=None, repr=False, compare=False)
+    checks: list[PaperCheck] = field(default_factory=list)
+    calibration: list[CalibrationRow] = field(default_factory=list)
+    cases: list[str] = field(default_factory=list)
 
     def __post_init__(self):
         if not self.status:
             self.status = "passed" if self.passed else "failed"
         if self.status not in STATUSES:
             raise ValueError(f"status {self.status!r} is not one of {STATUSES}")
+        self.checks = [_as(PaperCheck, c, f"study {self.name!r}: checks") for c in self.checks]
+        self.calibration = [_as(CalibrationRow, c, f"study {self.name!r}: calibration")
+                            for c in self.calibration]
+        self.cases = [_text(c, f"study {self.name!r}: cases") for c in self.cases]
 
     def to_dict(self) -> dict:
         """Plain JSON types; non-finite numbers (a rigid pivot's infinite stiffness, a NaN metric
@@ -68,7 +198,22 @@ class StudyResult:
             "message": self.message,
             "table": self.table,
             "figures": list(self.figures),
+            "checks": [c.to_dict() for c in self.checks],
+            "calibration": [c.to_dict() for c in self.calibration],
+            "cases": list(self.cases),
         })
+
+
+def _as(kind, value, field_name: str):
+    """`value` if it is a `kind`, `kind(**value)` for a mapping of its fields, else InputError."""
+    if isinstance(value, kind):
+        return value
+    if isinstance(value, Mapping):
+        try:
+            return kind(**value)
+        except TypeError as exc:          # unknown or missing field names
+            raise InputError(field_name, dict(value), f"the fields of {kind.__name__} ({exc})") from None
+    raise InputError(field_name, value, f"a {kind.__name__} or a mapping of its fields")
 
 
 def _json_safe(obj):
