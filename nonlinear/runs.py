@@ -14,7 +14,8 @@ not import tpjb.linear).
 
 A film contact (h <= 0) or a NaN state stops the run with `SimulationError` naming the bearing,
 the pad, the time and h_min; `.partial` holds the `TransientResult` up to the last accepted step.
-A tqdm bar shows revolutions, speed and simulated time.
+Progress (revolutions, speed and simulated time): `progress` True draws a tqdm bar when stderr
+is a terminal; a callable progress(total=, unit=, desc=) supplies the caller's own display.
 
     run_machine(system, y0, t_end, *, tolerance, dt_out, chunks, progress, checkpoint)
         -> MachineResult
@@ -170,9 +171,23 @@ class BearingIntegrator:
         return SimulationError(msg, partial=self.result("failed", msg), reason=reason)
 
 
+def _progress_bar(progress, total: int, unit: str, desc: str):
+    """The progress display of a run: None for progress False; for a callable,
+    progress(total=, unit=, desc=) (the caller's display: any object with update(n),
+    set_postfix_str(text), close()); for True a tqdm bar drawn only when stderr is a terminal
+    (disable=None), so that a redirected log gets no carriage-return redraws."""
+    if not progress:
+        return None
+    if callable(progress):
+        return progress(total=total, unit=unit, desc=desc)
+    from tqdm import tqdm
+
+    return tqdm(total=total, unit=unit, desc=desc, leave=False, disable=None)
+
+
 def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
               periodic_tol: float = 1e-3, samples_per_rev: int = 360,
-              tolerance: Tolerance = Tolerance(), progress: bool = True,
+              tolerance: Tolerance = Tolerance(), progress=True,
               t0: float = 0.0) -> TransientResult:
     """Constant-speed run of a `BearingSystem` until periodic (module docstring).
 
@@ -186,12 +201,7 @@ def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
     if not (math.isfinite(periodic_tol) and periodic_tol > 0):
         raise InputError("periodic_tol", periodic_tol, "a fraction of the clearance > 0")
     integ = BearingIntegrator(system, y0, t0, tolerance, samples_per_rev, revolutions)
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=revolutions, unit="rev", desc=f"orbit {system.bearing.name}",
-                   leave=False)
+    bar = _progress_bar(progress, revolutions, "rev", f"orbit {system.bearing.name}")
     rpm = system.speed * 60.0 / (2.0 * math.pi)
     changes = []
     periodic = False
@@ -420,7 +430,7 @@ class MachineIntegrator:
 
 
 def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
-                dt_out: float | None = None, chunks: int = 100, progress: bool = True,
+                dt_out: float | None = None, chunks: int = 100, progress=True,
                 checkpoint: str | None = None, resume: bool = False):
     """Integrate a MachineSystem from y0 over [0, t_end] (constant speed or the system's ramp).
 
@@ -440,11 +450,7 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
     n_out = int(round(t_end / integ.dt_out))
     ends = [min(t_end, round(n_out * (i + 1) / chunks) * integ.dt_out) for i in range(chunks)]
     ends[-1] = t_end
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=chunks, unit="chunk", desc="machine", leave=False)
+    bar = _progress_bar(progress, chunks, "chunk", "machine")
     try:
         for t_stop in ends:
             if t_stop <= integ.t + 1e-12 * t_end:

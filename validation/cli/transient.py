@@ -14,6 +14,9 @@
         response and dynamic load vs speed (one curve per level) and a summary figure. A level
         whose run stops (film contact, e.g. after a whirl instability) is reported with the speed
         where it stopped, and its response up to there is plotted (exit code 1).
+
+Progress goes to stderr through `tpjb.validation.progress`: a bar on a terminal; in a log, plain
+lines (one per finished run of `startup`, one at the end of an `orbit` / `simulate` run).
 """
 
 from __future__ import annotations
@@ -23,11 +26,20 @@ import math
 import os
 import re
 import sys
+import time
 
 import numpy as np
 
 from tpjb.reference.units import LBF, MIL, OZ_IN
 
+
+
+def _progress(args):
+    """The `progress` argument of a run: False with --no-progress, else the progress display of
+    `tpjb.validation.progress` (a bar on a terminal, plain lines in a log)."""
+    from tpjb.validation import progress
+
+    return False if args.no_progress else progress.factory()
 
 
 def _cmd_orbit(args) -> int:
@@ -42,7 +54,7 @@ def _cmd_orbit(args) -> int:
     system = table1_system(load, speed=speed, cells=args.cells, case=args.case)
     try:
         result = orbit_from_equilibrium(system, revolutions=args.revolutions,
-                                        progress=not args.no_progress)
+                                        progress=_progress(args))
     except SimulationError as exc:
         print(f"tpjb orbit: {exc}", file=sys.stderr)
         if args.out and exc.partial is not None:
@@ -122,7 +134,7 @@ def _cmd_simulate(args) -> int:
         settle = units.to_si(args.settle, "time", "--settle")
         p_cav = _cavitation_pressure(args)
         result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
-                            progress=not args.no_progress, settle_time=settle, start=args.start,
+                            progress=_progress(args), settle_time=settle, start=args.start,
                             cavitation_pressure=p_cav)
     except SimulationError as exc:
         print(f"tpjb simulate: {exc}", file=sys.stderr)
@@ -145,21 +157,36 @@ def _cmd_simulate(args) -> int:
     return 0
 
 
-def _startup_one(job: tuple) -> tuple[str, str]:
-    """Worker (own process): one unbalance level; returns (path written, error text or '')."""
+def _startup_one(job: tuple) -> tuple[str, str, float, float]:
+    """Worker (own process): one unbalance level; returns (path written, error text or '', wall
+    time [s], last speed reached [rad/s], NaN when the run stopped before its first record)."""
     case, amount, station, start, end, rate, cells, path, settle, resume, p_cav = job
     from tpjb.nonlinear.errors import SimulationError
     from tpjb.validation.pipeline.machine_runs import startup_run
 
+    t0 = time.perf_counter()
     try:
         r = startup_run(case, amount, start, end, rate, station, cells, checkpoint=path,
                         settle_time=settle, resume=resume, cavitation_pressure=p_cav)
     except SimulationError as exc:
-        if exc.partial is not None and hasattr(exc.partial, "rev_time"):
-            exc.partial.save(path)          # the message promises the partial results
-        return path, str(exc)
+        part = exc.partial
+        reached = math.nan
+        if part is not None and hasattr(part, "rev_time"):
+            part.save(path)                 # the message promises the partial results
+            reached = float(part.speed[-1]) if part.speed.shape[0] else math.nan
+        return path, str(exc), time.perf_counter() - t0, reached
     r.save(path)
-    return path, ""
+    return path, "", time.perf_counter() - t0, float(r.speed[-1])
+
+
+def _run_line(label: str, start: float, end: float, outcome: tuple) -> str:
+    """"startup 10 oz in: 500 -> 6930 rpm done in 57 s (finished)", or "(stopped at 3092 rpm)"."""
+    _, err, seconds, reached = outcome
+    rpm = 30.0 / math.pi
+    how = "finished" if not err else (f"stopped at {reached * rpm:.0f} rpm" if math.isfinite(reached)
+                                      else "stopped")
+    return (f"startup {label}: {start * rpm:.0f} -> {end * rpm:.0f} rpm done in {seconds:.0f} s "
+            f"({how})")
 
 
 def _cavitation_pressure(args) -> float | None:
@@ -179,10 +206,11 @@ def _cavitation_pressure(args) -> float | None:
 
 
 def _cmd_startup(args) -> int:
-    from concurrent.futures import ProcessPoolExecutor
+    from concurrent.futures import ProcessPoolExecutor, as_completed
 
     from tpjb.nonlinear.results import MachineResult, speed_response
     from tpjb.reference import units
+    from tpjb.validation import progress
 
     amounts, station = parse_unbalances(args.unbalance)
     start = units.to_si(args.from_speed, "speed", "--from")
@@ -203,15 +231,25 @@ def _cmd_startup(args) -> int:
     n_jobs = max(1, min(args.jobs or (os.cpu_count() or 1), len(jobs)))
     print(f"{len(jobs)} startup runs {start * 30 / math.pi:.0f} -> {end * 30 / math.pi:.0f} rpm "
           f"in {n_jobs} processes")
-    if n_jobs == 1:
-        outcomes = [_startup_one(j) for j in jobs]
-    else:
-        with ProcessPoolExecutor(max_workers=n_jobs) as pool:
-            outcomes = list(pool.map(_startup_one, jobs))
+    outcomes = [None] * len(jobs)
+    with progress.bar(len(jobs), desc="startup", unit="runs") as bar:
+        def finished(i, outcome):
+            outcomes[i] = outcome
+            bar.write(_run_line(labels[i], start, end, outcome))
+            bar.update(1)
+
+        if n_jobs == 1:
+            for i, j in enumerate(jobs):
+                finished(i, _startup_one(j))
+        else:
+            with ProcessPoolExecutor(max_workers=n_jobs) as pool:
+                futures = {pool.submit(_startup_one, j): i for i, j in enumerate(jobs)}
+                for f in as_completed(futures):
+                    finished(futures[f], f.result())
     curves = {}
     amount_of = {}
     failed = 0
-    for label, amount, (path, err) in zip(labels, amounts, outcomes):
+    for label, amount, (path, err, _, _) in zip(labels, amounts, outcomes):
         if err:
             failed += 1
             print(f"{label}: STOPPED: {err} (partial results in {path})", file=sys.stderr)
@@ -252,7 +290,7 @@ def register(subparsers) -> None:
     p.add_argument("--plot", metavar="F.png", help="write the orbit and pivot-load figure")
     p.add_argument("--out", metavar="F.npz", help="write the result file (npz + JSON metadata)")
     p.add_argument("--json", action="store_true", help="also print the summary as JSON")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-progress", action="store_true", help="no progress display (a bar on a terminal, plain lines in a log)")
     p.set_defaults(func=_cmd_orbit)
 
     p = subparsers.add_parser("simulate", help="machine case at constant speed with unbalance")
@@ -265,7 +303,7 @@ def register(subparsers) -> None:
     p.add_argument("--out", metavar="F.npz", help="write the result file")
     p.add_argument("--settle", default="3s", help="longest settle to the static equilibrium "
                    "(default 3s; stops earlier once converged)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--no-progress", action="store_true", help="no progress display (a bar on a terminal, plain lines in a log)")
     p.add_argument("--start", choices=("synchronous", "rest"), default="synchronous",
                    help="initial state: the linear steady synchronous orbit (default) or rest at "
                         "the static equilibrium (unbalance as a step load)")

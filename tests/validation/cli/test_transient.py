@@ -56,8 +56,15 @@ def test_startup_command_two_levels_in_parallel(tmp_path, capsys):
                  "--from", "6000rpm", "--to", "6300rpm", "--rate", "3000rpm/s", "--out",
                  str(tmp_path), "--plot", "--jobs", "2", "--cells", "12", "--settle", "0.05s"])
     assert code == 0
-    text = capsys.readouterr().out
+    captured = capsys.readouterr()
+    text = captured.out
     assert "2 startup runs" in text and "peak at" in text
+    # stderr is not a terminal here: one plain line per finished run, no redrawn bar
+    runs = [ln for ln in captured.err.splitlines() if " oz in: " in ln]
+    assert "\r" not in captured.err and len(runs) == 2
+    assert all(ln.startswith("startup ") and " oz in: 6000 -> 6300 rpm done in " in ln
+               and ln.endswith("(finished)") for ln in runs)
+    assert "startup: 2/2 runs done in " in captured.err
     files = sorted(p.name for p in tmp_path.iterdir())
     assert "startup_response.png" in files and "startup_summary.png" in files
     assert sum(f.endswith(".npz") for f in files) == 2
