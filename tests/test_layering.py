@@ -5,8 +5,8 @@ read types and errors from nonlinear), linear uses nonlinear only, validation us
 
 Inside validation: the pipeline and the calibration tools use only the models and references (no
 study, plot, command or registry); plots draw results and never import a study; the command line
-imports no study internals (only the registry, the report, the progress display, the pipeline,
-the plots and the models); the registry imports no study (it discovers them); the
+imports no study internals (only the registry, the report, the provenance, the progress display,
+the pipeline, the plots and the models); the registry imports no study (it discovers them); the
 progress display imports nothing of tpjb.
 """
 
@@ -30,10 +30,11 @@ VALIDATION_ALLOWED = {
     "plots": MODELS | {"tpjb.validation.plots"},
     "cli": MODELS | {"tpjb.validation.cli", "tpjb.validation.registry", "tpjb.validation.report",
                      "tpjb.validation.pipeline", "tpjb.validation.plots",
-                     "tpjb.validation.progress"},
+                     "tpjb.validation.progress", "tpjb.validation.provenance"},
     # the studies package only, to discover its modules; the error type of bad extras
     "registry.py": {"tpjb.validation.studies", "tpjb.nonlinear.errors"},
-    "report.py": MODELS | {"tpjb.validation.registry"},
+    "report.py": MODELS | {"tpjb.validation.registry", "tpjb.validation.provenance"},
+    "provenance.py": MODELS,
     "progress.py": set(),
     "studies": MODELS | {"tpjb.validation.studies", "tpjb.validation.registry",
                          "tpjb.validation.pipeline", "tpjb.validation.calibration",

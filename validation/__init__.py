@@ -4,7 +4,9 @@ turns a case into a run, and the `tpjb` command.
 | subpackage / module | job |
 |---------------------|-----|
 | `registry`     | the study contract: `StudyResult`, `@study`, discovery of `studies/`, `run_study`, `check` |
-| `report`       | the Markdown report of a set of study results, with their figures |
+| `report`       | the report of a set of study results: one self-contained HTML file, JSON, CSV tables |
+| `provenance`   | software, machine and git revision of a run; the case inputs with their sources; which cases a study read |
+| `progress`     | the progress display of long runs: a bar on a terminal, plain lines in a log |
 | `pipeline/`    | case -> statics -> start state -> run (bearing-only and machine runs), and what-if changes |
 | `calibration/` | tools that choose inputs the sources do not give and write the case files from them |
 | `studies/`     | one module per study, grouped by subject (film, coefficients, rotor, transient, stability, compressor, sensitivity) |
@@ -13,5 +15,7 @@ turns a case into a run, and the `tpjb` command.
 
 Dependencies inside the package point one way (tests/test_layering.py): `pipeline` and `calibration`
 use only the models and references; `studies` use those and `plots`; `cli` uses `registry`,
-`report`, `pipeline`, `plots` and the models, never a study's internals; `registry` imports no study.
+`report`, `provenance`, `progress`, `pipeline`, `plots` and the models, never a study's internals;
+`registry` imports no study; `progress` imports nothing of tpjb (the models take its display as a
+plain callable).
 """

@@ -8,7 +8,7 @@ code; `build_parser` discovers them (`cases` and `validate` first, the rest by n
 | module         | subcommands |
 |----------------|-------------|
 | `cases`        | `tpjb cases`: the built-in case files |
-| `validate`     | `tpjb validate`: run studies, print metrics, write JSON and the report |
+| `validate`     | `tpjb validate`: run studies, print a short table, write JSON and the report |
 | `coefficients` | `tpjb coefficients`: reduced bearing coefficients against speed |
 | `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
 | `transient`    | `tpjb orbit`, `simulate`, `startup` |
@@ -41,6 +41,7 @@ def main(argv: list[str] | None = None) -> int:
     from tpjb.nonlinear.errors import InputError
 
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)   # the command line, for reports
     try:
         return args.func(args)
     except InputError as exc:

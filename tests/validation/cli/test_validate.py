@@ -1,4 +1,5 @@
-"""The `tpjb` command line: `cases`, `validate` (table, the JSON schema of `StudyResult.to_dict`, exit codes)."""
+"""The `tpjb` command line: `cases`, `validate` (the short table, the JSON schema of
+`StudyResult.to_dict`, exit codes, the report of a full study)."""
 
 import json
 
@@ -15,7 +16,9 @@ def test_cases_lists_every_built_in_case(capsys):
 
 def test_validate_json_to_stdout_has_the_documented_schema(capsys):
     assert cli.main(["validate", "film-limits", "--quick", "--json", "-"]) == 0
-    doc = json.loads(capsys.readouterr().out)
+    captured = capsys.readouterr()
+    doc = json.loads(captured.out)                        # stdout holds the JSON alone
+    assert "PASS  film-limits" in captured.err and "1 passed, 0 failed" in captured.err
     (s,) = doc["studies"]
     assert s["name"] == "film-limits" and s["passed"] is True
     assert set(s["metrics"]) >= {"ocvirk_rel_error", "sommerfeld_rel_error"}
@@ -55,13 +58,17 @@ def test_a_crashing_study_is_reported_as_a_failure(capsys, monkeypatch):
     assert "ZeroDivisionError: boom" in capsys.readouterr().out
 
 
-def test_report_has_summary_metrics_and_figures(tmp_path, capsys):
+def test_report_of_a_full_study_has_summary_metrics_and_figures(tmp_path, capsys):
+    # the full version of a study (the HTML's structure is tested in tests/validation/test_report.py)
     assert cli.main(["validate", "film-convergence", "--report", str(tmp_path)]) == 0
-    text = (tmp_path / "report.md").read_text()
-    assert "| [film-convergence](#film-convergence) | PASS |" in text
-    assert "`observed_order`" in text
+    text = (tmp_path / "report.html").read_text()
+    assert '<a href="#study-film-convergence">film-convergence</a>' in text
+    assert "<td>observed_order</td>" in text and "data:image/png;base64," in text
     png = tmp_path / "figures" / "film-convergence.png"
-    assert png.stat().st_size > 1000 and "figures/film-convergence.png" in text
+    assert png.stat().st_size > 1000
+    doc = json.loads((tmp_path / "results.json").read_text())
+    assert doc["studies"][0]["figures"] == ["figures/film-convergence.png"]
+    assert f"report: {tmp_path / 'report.html'}" in capsys.readouterr().out
 
 
 def test_json_output_is_standard_json_without_inf_or_nan(capsys, monkeypatch):
@@ -77,3 +84,19 @@ def test_json_output_is_standard_json_without_inf_or_nan(capsys, monkeypatch):
     (s,) = doc["studies"]
     assert s["metrics"]["k"] is None
     assert s["table"] == [{"stiffness": None, "x": [1.0, None]}]
+
+
+def test_console_table_puts_failures_first_and_fits_the_width():
+    from tpjb.validation.cli.validate import summary_lines
+
+    results = [StudyResult("ok-1", True, message="fine"),
+               StudyResult("bad", False, message="x = 3\nmore"),
+               StudyResult("ok-2", True, message="y" * 300),
+               StudyResult("crash", False, status="error", message="error: KeyError: 'k'\nTraceback")]
+    lines = summary_lines(results, width=60)
+    assert [ln.split()[:2] for ln in lines] == [["FAIL", "crash"], ["FAIL", "bad"],
+                                                ["PASS", "ok-1"], ["PASS", "ok-2"]]
+    assert all(len(ln) <= 60 for ln in lines) and lines[3].endswith("...")
+    assert lines[1].endswith("s  x = 3")                # first line of the message
+    wide = summary_lines(results, width=100)[3]
+    assert len(wide) == 100 and wide.startswith(lines[3][:57]) and wide.endswith("y...")
