@@ -21,7 +21,7 @@ inline, there is no script and no reference to any other file or address. It ope
 then one section per study (in run order): its summary line and verdict, what it checks against
 what (the study module's docstring, the first paragraphs shown, the rest folded; then the study
 function's docstring), its figures, its metrics with targets and tolerances, its checks and
-calibration rows, and its table (consecutive rows with the same columns form one HTML table). A
+calibration rows, and its table (the rows with the same columns form one HTML table). A
 study whose plot function fails keeps its numbers in the report and says why it has no figure.
 """
 
@@ -357,14 +357,12 @@ def _metrics(r) -> str:
 
 
 def _row_groups(rows: list[dict]) -> list[list[dict]]:
-    """Consecutive rows with the same keys, in order."""
-    groups: list[list[dict]] = []
+    """The rows split by their columns (the same keys in the same order), each group in row
+    order, the groups in order of first appearance."""
+    groups: dict[tuple, list[dict]] = {}
     for row in rows:
-        if groups and list(groups[-1][0]) == list(row):
-            groups[-1].append(row)
-        else:
-            groups.append([row])
-    return groups
+        groups.setdefault(tuple(row), []).append(row)
+    return list(groups.values())
 
 
 def _rows(r) -> str:

@@ -40,7 +40,7 @@ def _paper_like(quick=False):
                    CalibrationRow("C4 stability", "stable through 6930 rpm", "stable",
                                   {"calibrated": "unstable above 4133 rpm"}, {}, "disagrees")]
     table = [{"speed_rpm": 1000.0 * k, "peak": [1.0, math.nan], "note": "a, \"b\""} for k in range(3)]
-    table += [{"other": "second table", "value": math.inf}]
+    table.insert(1, {"other": "second table", "value": math.inf})
     return StudyResult("paper-like", True, {"m": 1.0}, {"m": 2.0}, table=table,
                        message="checks only", checks=checks, calibration=calibration,
                        cases=["compressor_alternate"])
@@ -175,10 +175,11 @@ def test_every_table_and_its_rows_are_present(report):
         if s["metrics"]:
             assert metrics[0][2] == len(s["metrics"])
         rows = [t for t in tables if t[0] == "rows"]
-        # every row is in an HTML table: consecutive rows with the same columns share one
+        # every row is in an HTML table: the rows with the same columns share one
         assert sum(int(t[1]) for t in rows) == len(s["table"]), name
         assert sum(t[2] for t in rows) == len(s["table"]), name
-    assert len([t for t in parsed.tables["paper-like"] if t[0] == "rows"]) == 2
+    # the made-up study's rows have two column sets, the second one between rows of the first
+    assert [(t[1], t[2]) for t in parsed.tables["paper-like"] if t[0] == "rows"] == [("3", 3), ("1", 1)]
 
 
 def test_the_summary_lists_every_study_failures_first_with_checks_and_calibration(report):
@@ -238,10 +239,10 @@ def test_provenance_lists_the_cases_read_with_their_origins(report):
 
 def test_csv_holds_every_row_with_nested_values_as_json(report):
     rows = list(csv.DictReader(io.StringIO((report["dir"] / "paper-like.csv").read_text())))
-    assert len(rows) == 4
+    assert len(rows) == 4                                        # in the study's row order
     assert json.loads(rows[0]["peak"]) == [1.0, None]            # NaN inside JSON text -> null
-    assert rows[0]["note"] == 'a, "b"' and float(rows[1]["speed_rpm"]) == 1000.0
-    assert rows[3]["value"] == "inf" and rows[3]["speed_rpm"] == ""
+    assert rows[0]["note"] == 'a, "b"' and float(rows[2]["speed_rpm"]) == 1000.0
+    assert rows[1]["value"] == "inf" and rows[1]["speed_rpm"] == ""
 
 
 def test_the_console_shows_the_short_table_failures_first(report):

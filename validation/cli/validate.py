@@ -23,13 +23,15 @@ _ORDER = {"error": 0, "failed": 1, "passed": 2}
 
 
 def console_width(stream) -> int:
-    """Columns of the terminal behind `stream`; DEFAULT_WIDTH when it is not a terminal."""
+    """Columns of the terminal behind `stream` (the COLUMNS variable first, as `shutil` reads it;
+    at least 40); DEFAULT_WIDTH when it is not a terminal or does not say."""
     try:
-        if stream.isatty():
-            return max(40, os.get_terminal_size(stream.fileno()).columns)
+        if not stream.isatty():
+            return DEFAULT_WIDTH
+        columns = int(os.environ.get("COLUMNS", "0") or 0) or os.get_terminal_size(stream.fileno()).columns
     except (AttributeError, ValueError, OSError):
-        pass
-    return DEFAULT_WIDTH
+        return DEFAULT_WIDTH
+    return max(40, columns) if columns > 0 else DEFAULT_WIDTH
 
 
 def summary_lines(results, width: int = DEFAULT_WIDTH) -> list[str]:
