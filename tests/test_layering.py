@@ -3,11 +3,13 @@
 Between the top-level packages: reference and nonlinear depend on nothing of ours (reference may
 read types and errors from nonlinear), linear uses nonlinear only, validation uses all.
 
-Inside validation: the pipeline and the calibration tools use only the models and references (no
-study, plot, command or registry); plots draw results and never import a study; the command line
-imports no study internals (only the registry, the report, the provenance, the progress display,
-the pipeline, the plots and the models); the registry imports no study (it discovers them); the
-progress display imports nothing of tpjb.
+Inside validation: the pipeline uses only the models and references; the calibration tools use
+the models, references and the pipeline (they evaluate the evidence with the same runs the studies
+make; the pipeline never imports them); neither uses a study, plot, command or the registry; plots
+draw results and never import a study; the command line imports no study internals (only the
+registry, the report, the provenance, the progress display, the pipeline, the plots and the
+models); the registry imports no study (it discovers them); the progress display imports nothing
+of tpjb.
 """
 
 import ast
@@ -26,7 +28,7 @@ MODELS = {"tpjb.nonlinear", "tpjb.linear", "tpjb.reference"}
 # validation part -> the parts of tpjb it may import (prefixes of module names)
 VALIDATION_ALLOWED = {
     "pipeline": MODELS | {"tpjb.validation.pipeline"},
-    "calibration": MODELS | {"tpjb.validation.calibration"},
+    "calibration": MODELS | {"tpjb.validation.calibration", "tpjb.validation.pipeline"},
     "plots": MODELS | {"tpjb.validation.plots"},
     "cli": MODELS | {"tpjb.validation.cli", "tpjb.validation.registry", "tpjb.validation.report",
                      "tpjb.validation.pipeline", "tpjb.validation.plots",

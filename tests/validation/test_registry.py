@@ -13,10 +13,19 @@ from tpjb.validation.registry import (STATUSES, VERDICTS, CalibrationRow, PaperC
 
 
 def test_every_registered_study_lives_below_studies():
+    """Every module below studies/ that declares a study (`@study(`) registers exactly one, from
+    below studies/ (counted from the files, so a new study needs no edit here); helper modules of
+    the studies register none."""
+    import importlib.util
+    import pkgutil
+    from pathlib import Path
+
+    import tpjb.validation.studies as pkg
+
+    declaring = sorted(m.name for m in pkgutil.walk_packages(pkg.__path__, pkg.__name__ + ".")
+                       if not m.ispkg and "@study(" in Path(importlib.util.find_spec(m.name).origin).read_text())
     studies = available()
-    assert len(studies) == 26
-    for name, s in studies.items():
-        assert s.func.__module__.startswith("tpjb.validation.studies."), (name, s.func.__module__)
+    assert sorted(s.func.__module__ for s in studies.values()) == declaring
 
 
 def test_status_follows_passed_unless_given():

@@ -1,8 +1,15 @@
 """Reconstruction of the overhung compressor rotor (Armentrout 2022, Table 2) and its case files.
 
-Run ``python -m tpjb.validation.calibration.compressor_fit`` to print the metrics of the committed layout
-`FITTED`, ``--search`` for the design-space trade-off, ``--fit`` to redo the fit, and
-``--write DIR`` to write compressor_{original,reduced,alternate}.toml from `FITTED`.
+Two layouts live here: `RECONSTRUCTED`, the result of `fit` below (weight, statics and the 1987
+critical shifts alone, C1/C2 of `paper_evidence`: the prior reading), and `FITTED`, the layout of the
+built-in case files, chosen by the paper calibration on C1-C5 (`paper_fit`, `paper_record`; its
+case files are written by ``python -m tpjb.validation.calibration.paper_record --write``).
+This module is the generator both use (`raw_case`, `write_cases`, with a `Provenance` saying how
+the open values were chosen) and the closed-form statics (`solve_masses`).
+
+Run ``python -m tpjb.validation.calibration.compressor_fit`` to print the metrics of `FITTED`,
+``--search`` for the design-space trade-off, ``--fit`` to redo the C1/C2 fit, and ``--write DIR``
+to write compressor_{original,reduced,alternate}.toml from `RECONSTRUCTED`.
 
 Given (Table 2/3): 625 lbm rotating weight, 39.5 in impeller, bearing span 17.5 in, 5.5 in shaft
 between the bearings (reduced: 2.8 in), journals 5.0 in x 3.5 in (impeller end) and 4.0 in x 2.8 in
@@ -48,6 +55,13 @@ Placing the 2.8 in part next to the impeller journal instead gives 5-15 %. A com
 coupling hub 12 in out (thrust bearing outboard of the coupling journal) and a 15 in impeller
 overhang (0.86 of the span) -- the bounds used by `fit`, which reaches 26.5 %. The removed span
 mass (74 % of it) raises both frequencies and works against the shift.
+
+The paper calibration (`paper_fit`) adds the 1987 dynamic-load changes (C3) and the first-mode
+peaks of the machines on their bearings (C4, C5) and frees both overhangs within wider ranges
+(coupling 9-13 in, impeller 12-17.5 in): it moves the impeller centre of mass to the end of that
+range, 17.5 in (the bearing span), the coupling to 11.24 in with 49 lbm, and the 2.8 in part to
+12.5 in a third of the way along the body. The reduced rotor's peak (C5) asks for the long
+overhang; whether a real impeller hangs that far out is not known from the paper.
 """
 
 from __future__ import annotations
@@ -63,6 +77,7 @@ import numpy as np
 from tpjb.linear.rotordynamics import static_loads
 from tpjb.nonlinear.rotor import rotor_mass
 from tpjb.reference import cases
+from tpjb.reference.cases.inherit import merge
 from tpjb.reference.cases.machine import MachineCase, load_machine
 from tpjb.reference.units import LB, LBF, STANDARD_GRAVITY, to_si
 
@@ -211,9 +226,34 @@ def _q(value: float, unit: str, source: str, digits: int = 6) -> dict:
     return {"value": f"{value:.{digits}g} {unit}", "source": source}
 
 
-def raw_case(layout: Layout, variant: str) -> dict:
+@dataclass(frozen=True)
+class Provenance:
+    """What a generated case set says about where its open inputs come from.
+
+    label: prefix of the sources of the layout-dependent values ("reconstructed" for the layout
+    fitted to C1/C2 alone, "calibrated" for the paper calibration, `paper_fit`); why: the reason
+    appended to them; suffix: appended to the case names ("_prior" for the prior variants);
+    bearing_suffix: appended to the bearing-file names; damping_1987: {bearing: lbf s/in} of the
+    1987 response (None: undamped bearings) with damping_why its source."""
+
+    label: str = "reconstructed"
+    why: str = ""
+    suffix: str = ""
+    bearing_suffix: str = ""
+    damping_1987: dict | None = None
+    damping_why: str = ""
+
+
+def _cite(why: str, prov: Provenance) -> str:
+    """A layout source under the provenance: 'reconstructed: x' -> '<label>: x (<why>)'."""
+    if not why.startswith("reconstructed: ") or prov.label == "reconstructed":
+        return why
+    return f"{prov.label}: {why[len('reconstructed: '):]}" + (f" ({prov.why})" if prov.why else "")
+
+
+def raw_case(layout: Layout, variant: str, prov: Provenance = Provenance()) -> dict:
     """The TOML document (as a dict, every value cited) of `variant` in original | reduced |
-    alternate (reduced rotor with the Table 4 bearings)."""
+    alternate (reduced rotor with the Table 4 bearings), with the provenance `prov`."""
     if variant not in ("original", "reduced", "alternate"):
         raise ValueError(variant)
     reduced = variant != "original"
@@ -235,13 +275,14 @@ def raw_case(layout: Layout, variant: str) -> dict:
     r_c = 0.5 * 7.0  # coupling hub + flange outer radius [in]
     sections = []
     for length, d, end, why in layout.sections(reduced):
+        why = _cite(why, prov)
         sec = {"length": _q(length, "in", why, 6), "outer_diameter": _q(d, "in", why),
                "elements": max(1, math.ceil(length / layout.element_length - 1e-9))}
         if end:
             sec["end"] = end
         sections.append(sec)
-    bearing_file = ("compressor_alternate_bearings.toml" if variant == "alternate"
-                    else "compressor_original_bearings.toml")
+    bearing_file = ("compressor_alternate_bearings" if variant == "alternate"
+                    else "compressor_original_bearings") + prov.bearing_suffix + ".toml"
     table = "Table 4" if variant == "alternate" else "Table 3"
     z = np.cumsum([0.0] + [s[0] for s in layout.sections(reduced)])
     names = {s[2]: z[i + 1] for i, s in enumerate(layout.sections(reduced)) if s[2]}
@@ -257,18 +298,23 @@ def raw_case(layout: Layout, variant: str) -> dict:
               "alternate": "reduced rotor (2.8 in span), alternate bearings (Table 4)"}
     doc = {
         "case": {
-            "name": f"compressor_{variant}",
+            "name": f"compressor_{variant}{prov.suffix}",
             "kind": "machine",
             "summary": f"Armentrout 2022 overhung compressor: {labels[variant]}, 6300 rpm, 625 lbm "
                        "rotor reconstructed",
             "description": (
                 "Single-stage overhung centrifugal compressor (Armentrout 2022, Table 2): 6300 rpm, "
                 "3500 hp, 39.5 in impeller, bearing span 17.5 in. The paper gives no station "
-                "geometry: the layout is reconstructed (tpjb.validation.calibration.compressor_fit) so that the "
+                "geometry: the layout is " + ("reconstructed (tpjb.validation.calibration.compressor_fit) so that the "
                 "original rotor weighs 625 lbm, its own statics on two simple supports give 770 lbf "
                 "down at the impeller-end bearing and 145 lbf up at the coupling end, and the shaft "
                 "reduction lowers the first two undamped criticals (450,000 / 350,000 lbf/in) as "
                 "close to the 1987 study's 21 % / 27 % as a physically reasonable layout allows. "
+                if prov.label == "reconstructed" else
+                "calibrated on the paper's linear-regime evidence (tpjb.validation.calibration."
+                "paper_fit): the weight and gravity loads (625 lbm, 770 / -145 lbf) exactly, the "
+                "1987 critical shifts and 6300 rpm dynamic-load changes, and the first-mode peaks "
+                "of the original and reduced machines. ") +
                 "Station 0 is the coupling end of the shaft; z runs towards the impeller."),
             "references": [
                 "R. Armentrout, 'Predicting and correcting nonlinear vibration growth in tilting "
@@ -299,10 +345,11 @@ def raw_case(layout: Layout, variant: str) -> dict:
                  "polar_inertia": _q(layout.m_i * kp2, "lb*in**2", imp_why),
                  "diametral_inertia": _q(layout.m_i * kd2, "lb*in**2", imp_why)},
                 {"name": "coupling", "station": "coupling",
-                 "mass": _q(m_c, "lb", "reconstructed: coupling hub and half spacer lumped at "
-                            "their common centre of mass, 12 in from the coupling-bearing centre "
-                            "(the plausibility bound of compressor_fit.fit); the mass follows from "
-                            "the statics with the impeller overhang at its 15 in bound"),
+                 "mass": _q(m_c, "lb", _cite(
+                     f"reconstructed: coupling hub and half spacer lumped at their common centre "
+                     f"of mass, {layout.a_c:.4g} in from the coupling-bearing centre; the mass "
+                     f"follows from the statics (625 lbm, 770 / -145 lbf) with the impeller centre "
+                     f"of mass {layout.a_i:.4g} in outboard of the impeller bearing", prov)),
                  "polar_inertia": _q(0.5 * m_c * r_c**2, "lb*in**2",
                                      "reconstructed: solid disk of 7 in outer diameter"),
                  "diametral_inertia": _q(0.25 * m_c * r_c**2 + m_c * 5.0**2 / 12.0, "lb*in**2",
@@ -353,8 +400,10 @@ def raw_case(layout: Layout, variant: str) -> dict:
             "model": name,
             "stiffness": {"value": f"{STIFFNESS_1987_LBF_IN[name]:.0f} lbf/in",
                           "source": f"{PAPER}: 1987 linear study, {side} end (constant, isotropic)"},
-            "damping": {"value": "0 lbf*s/in", "source": f"{PAPER}: the 1987 study used "
-                        "stiffness only (undamped critical speeds)"},
+            "damping": ({"value": "0 lbf*s/in", "source": f"{PAPER}: the 1987 study used "
+                         "stiffness only (undamped critical speeds)"} if prov.damping_1987 is None
+                        else {"value": f"{prov.damping_1987[name]:.4g} lbf*s/in",
+                              "source": prov.damping_why}),
             "housing": {"kind": {"value": "rigid", "source": "chosen here: the bearing brackets of "
                                  "an overhung compressor are cast into the casing; their own modes "
                                  "lie far above 2x running speed, so the bearings move with the "
@@ -364,10 +413,10 @@ def raw_case(layout: Layout, variant: str) -> dict:
     return doc
 
 
-def build_case(layout: Layout, variant: str) -> MachineCase:
+def build_case(layout: Layout, variant: str, prov: Provenance = Provenance()) -> MachineCase:
     """The MachineCase of `variant` built from `layout` through the case-file parser."""
-    doc = raw_case(layout, variant)
-    return load_machine(doc, str(CASES_DIR / f"compressor_{variant}.toml"))
+    doc = raw_case(layout, variant, prov)
+    return load_machine(doc, str(CASES_DIR / f"compressor_{variant}{prov.suffix}.toml"))
 
 
 # ---- statics and criticals ------------------------------------------------------------------------
@@ -410,6 +459,29 @@ def solve_impeller(layout: Layout) -> Layout:
     lo = 1.75 + 0.5 * layout.impeller.hub_length + 0.25
     a = brentq(lambda x: trial(x)[1], lo, 40.0, xtol=1e-5)
     return trial(a)[0]
+
+
+def solve_masses(layout: Layout) -> Layout:
+    """Coupling and impeller masses that close the weight (625 lbm) and the impeller-end load
+    (770 lbf; then the coupling end carries -145 lbf) for the layout's positions, in closed form:
+    on two simple supports a weight W at z loads the impeller-end bearing with W (z - z_c)/(z_i - z_c)
+    (statically determinate), so with the rest of the rotor built once (its weight W_0 and
+    impeller-end load L_0 from the FE statics) the two masses solve the 2 x 2 system
+    m_c + m_i = 625 - W_0,  m_c s_c + m_i s_i = 770 - L_0,  s = (z - z_c)/(z_i - z_c).
+    Raises ValueError when a mass would be <= 0 (no such rotor)."""
+    bare = replace(layout, m_c=1e-9, m_i=1e-9)
+    mach = build_case(bare, "original").machine
+    w0 = rotor_mass(mach.rotor) / LB
+    l0 = static_bearing_loads(mach)["impeller_end"] / LBF
+    z = mach.rotor.station_z
+    zc, zi = z[mach.stations["coupling_end"]], z[mach.stations["impeller_end"]]
+    share = [(z[mach.stations[s]] - zc) / (zi - zc) for s in ("coupling", "impeller")]
+    m_c, m_i = np.linalg.solve([[1.0, 1.0], share],
+                               [TARGET_WEIGHT_LBM - w0, TARGET_LOAD_LBF["impeller_end"] - l0])
+    if not (m_c > 0 and m_i > 0):
+        raise ValueError(f"layout a_c {layout.a_c:.3g} in, a_i {layout.a_i:.3g} in: the statics "
+                         f"need masses m_c {m_c:.3g}, m_i {m_i:.3g} lbm (must be > 0)")
+    return replace(layout, m_c=float(m_c), m_i=float(m_i))
 
 
 def evaluate(layout: Layout) -> dict:
@@ -504,8 +576,13 @@ def fit(a_c: float = MAX_COUPLING_OVERHANG, a_i: float = MAX_IMPELLER_OVERHANG,
     return fit_reduced_length(lay)
 
 
-# Result of `fit()` (rounded to the digits written in the case files); tests check both.
-FITTED = Layout(a_c=12.0, m_c=27.97, a_i=15.0, m_i=330.59, reduced_length=13.03)
+# Result of `fit()` (rounded to the digits written in the case files): the layout reconstructed from
+# the weight, statics and 1987 critical shifts alone (C1, C2), the prior reading of the paper
+# calibration (the `*_prior` variant cases carry it); tests check both.
+RECONSTRUCTED = Layout(a_c=12.0, m_c=27.97, a_i=15.0, m_i=330.59, reduced_length=13.03)
+# The layout of the built-in case files: the paper calibration's (`paper_fit` stage 1 on C1-C5,
+# rounded: positions to 0.01 in, masses re-closed on the statics to 0.01 lbm; `paper_record`).
+FITTED = Layout(a_c=11.24, m_c=49.33, a_i=17.5, m_i=299.05, reduced_length=12.52, reduced_position=0.33)
 
 
 # ---- writing the case files -----------------------------------------------------------------------
@@ -551,25 +628,57 @@ def to_toml(doc: dict, header: str = "") -> str:
 
 
 HEADER = """# Overhung compressor of Armentrout 2022 (Table 2) as a machine case. GENERATED by
-#   python -m tpjb.validation.calibration.compressor_fit --write reference/cases
-# from tpjb.validation.calibration.compressor_fit.FITTED: edit the layout there, not here.
-# Sources: "Armentrout 2022, ..." = given by the paper; "reconstructed: <why>" = not given, chosen so
-# that the model reproduces the paper's weight, static loads and 1987 critical-speed shifts (see the
-# compressor_fit module docstring and the compressor-reconstruction study); "chosen here: <why>" =
-# a modelling choice. Station 0 is the coupling end of the shaft; z runs towards the impeller.
+#   python -m tpjb.validation.calibration.paper_record --write reference/cases
+# from tpjb.validation.calibration.paper_record (layout compressor_fit.FITTED, prior variants
+# RECONSTRUCTED): edit the record there, not here.
+# Sources: "Armentrout 2022, ..." = given by the paper; "calibrated: <why>" = not given, inferred
+# from the paper's linear-regime evidence (paper_fit; the paper-calibration study reports every
+# item); "reconstructed: <why>" = not given, chosen so that the model reproduces the paper's weight,
+# static loads and 1987 critical-speed shifts (compressor_fit, compressor-reconstruction study);
+# "chosen here: <why>" = a modelling choice. Station 0 is the coupling end of the shaft; z runs
+# towards the impeller.
 """
 
 
-def write_cases(folder, layout: Layout = FITTED) -> list[Path]:
-    """Write compressor_{original,reduced,alternate}.toml for `layout` into `folder`."""
+def overrides(doc: dict, base: dict) -> dict:
+    """The entries of `doc` that differ from `base`: tables recursively; values, cited values
+    ({value, source}) and arrays whole (a case variant replaces those whole)."""
+    out = {}
+    for k, v in doc.items():
+        if isinstance(v, dict) and "value" not in v and isinstance(base.get(k), dict):
+            d = overrides(v, base[k])
+            if d:
+                out[k] = d
+        elif k not in base or v != base[k]:
+            out[k] = v
+    return out
+
+
+def write_cases(folder, layout: Layout = FITTED, prov: Provenance = Provenance(),
+                base: tuple[Layout, Provenance] | None = None) -> list[Path]:
+    """Write compressor_{original,reduced,alternate}<suffix>.toml for `layout` into `folder`.
+    With `base` = (layout, provenance) of the built-in cases, each file is a variant: it extends
+    the built-in case and holds only what differs from it (`overrides`)."""
     from tpjb.nonlinear.results import write_atomic
 
     paths = []
     for variant in ("original", "reduced", "alternate"):
-        path = Path(folder) / f"compressor_{variant}.toml"
-        text = to_toml(raw_case(layout, variant), HEADER)
-        # the text must parse back (bearing files resolved beside the built-in cases)
-        load_machine(tomllib.loads(text), str(CASES_DIR / path.name))
+        doc = raw_case(layout, variant, prov)
+        path = Path(folder) / f"{doc['case']['name']}.toml"
+        full = doc
+        if base is not None:
+            base_doc = raw_case(*base, variant)
+            case = {"name": doc["case"]["name"], "extends": base_doc["case"]["name"],
+                    "summary": f"{base_doc['case']['summary']}: {prov.why}"}
+            doc = {"case": case, **{k: v for k, v in overrides(doc, base_doc).items() if k != "case"}}
+            full = merge(base_doc, {k: v for k, v in doc.items() if k != "case"})
+            full["case"] = {**base_doc["case"], "name": case["name"], "summary": case["summary"]}
+        text = to_toml(doc, HEADER)
+        # what is written must parse back (bearing files resolved beside the built-in cases) and,
+        # for a variant, be the full document once merged onto its base
+        load_machine(full, str(CASES_DIR / path.name))
+        if base is not None:
+            assert merge(base_doc, tomllib.loads(text)) == merge(base_doc, doc)
         write_atomic(path, text)
         paths.append(path)
     return paths
@@ -580,7 +689,8 @@ def main(argv=None) -> int:
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--search", action="store_true", help="print the design-space trade-off")
     parser.add_argument("--fit", action="store_true", help="run the committed fit and print it")
-    parser.add_argument("--write", metavar="DIR", help="write the three case files for FITTED")
+    parser.add_argument("--write", metavar="DIR", help="write the three case files for RECONSTRUCTED "
+                        "(the built-in files come from paper_record --write)")
     args = parser.parse_args(argv)
     if args.search:
         search()
@@ -589,7 +699,7 @@ def main(argv=None) -> int:
         print(lay)
         print(ev)
     if args.write:
-        for p in write_cases(args.write):
+        for p in write_cases(args.write, RECONSTRUCTED):
             print(f"wrote {p}")
     if not (args.search or args.fit or args.write):
         ev = evaluate(FITTED)

@@ -54,16 +54,51 @@ def test_solve_impeller_closes_weight_and_static_load():
 
 
 @pytest.mark.parametrize("variant", ["original", "reduced", "alternate"])
-def test_committed_case_files_are_the_fitted_layout(variant):
+def test_committed_case_files_are_the_recorded_layouts(variant):
+    """The built-in files are the text the generator writes for the calibrated record, and the
+    prior variants, merged onto them, the full document of the reconstructed layout."""
+    from tpjb.reference.cases.inherit import merge
+    from tpjb.validation.calibration import paper_record as rec
+
+    cal = rec.calibrated_provenance()
     path = fc.CASES_DIR / f"compressor_{variant}.toml"
-    assert path.read_text() == fc.to_toml(fc.raw_case(fc.FITTED, variant), fc.HEADER)
+    assert path.read_text() == fc.to_toml(fc.raw_case(fc.FITTED, variant, cal), fc.HEADER)
+    prior = tomllib.loads((fc.CASES_DIR / f"compressor_{variant}_prior.toml").read_text())
+    full = merge(fc.raw_case(fc.FITTED, variant, cal), {k: v for k, v in prior.items() if k != "case"})
+    want = fc.raw_case(fc.RECONSTRUCTED, variant, rec.prior_provenance())
+    assert {k: v for k, v in full.items() if k != "case"} == {k: v for k, v in want.items() if k != "case"}
 
 
 def test_toml_writer_round_trips(tmp_path):
-    paths = fc.write_cases(tmp_path)
+    paths = fc.write_cases(tmp_path, fc.RECONSTRUCTED)
     for p in paths:
         doc = tomllib.loads(Path(p).read_text())
-        assert doc == fc.raw_case(fc.FITTED, doc["case"]["name"].split("_", 1)[1])
+        assert doc == fc.raw_case(fc.RECONSTRUCTED, doc["case"]["name"].split("_", 1)[1])
+
+
+@pytest.mark.parametrize("a_c, a_i, length, position", [(9.0, 13.0, 6.0, 0.0), (11.24, 17.5, 12.52, 0.33),
+                                                          (12.5, 15.0, 14.35, 0.0)])
+def test_solve_masses_closes_the_statics_like_the_nested_root_search(a_c, a_i, length, position):
+    """The closed-form masses close 625 lbm and 770 / -145 lbf on the FE statics (to the solve's
+    round-off, 1e-9 of the load), and agree with the independent route of `solve_coupling_mass`
+    (two nested Brent searches on the overhang and the coupling mass, xtol 1e-5 in / 1e-4 lbm:
+    masses to 0.01 lbm)."""
+    lay = fc.solve_masses(replace(fc.Layout(), a_c=a_c, a_i=a_i, reduced_length=length,
+                                  reduced_position=position))
+    mach = fc.build_case(lay, "original").machine
+    loads = fc.static_bearing_loads(mach)
+    assert rotor_mass(mach.rotor) / LB == pytest.approx(625.0, rel=1e-9)
+    assert loads["impeller_end"] / LBF == pytest.approx(770.0, rel=1e-9)
+    assert loads["coupling_end"] / LBF == pytest.approx(-145.0, rel=1e-8)
+    other = fc.solve_coupling_mass(replace(fc.Layout(), a_c=a_c, reduced_length=length,
+                                           reduced_position=position), a_i)
+    assert other.m_c == pytest.approx(lay.m_c, abs=0.01)
+    assert other.m_i == pytest.approx(lay.m_i, abs=0.01)
+
+
+def test_solve_masses_refuses_a_layout_without_positive_masses():
+    with pytest.raises(ValueError, match="must be > 0"):
+        fc.solve_masses(replace(fc.Layout(), a_c=9.0, a_i=12.0))
 
 
 def test_criticals_are_mesh_converged():
@@ -78,8 +113,8 @@ def test_criticals_are_mesh_converged():
 @pytest.mark.slow
 def test_fit_reproduces_the_committed_layout():
     lay, ev = fc.fit()
-    # FITTED rounds masses to 0.01 lbm and lengths to 0.01 in
-    assert lay.m_c == pytest.approx(fc.FITTED.m_c, abs=0.01)
-    assert lay.m_i == pytest.approx(fc.FITTED.m_i, abs=0.01)
-    assert lay.reduced_length == pytest.approx(fc.FITTED.reduced_length, abs=0.01)
+    # RECONSTRUCTED rounds masses to 0.01 lbm and lengths to 0.01 in
+    assert lay.m_c == pytest.approx(fc.RECONSTRUCTED.m_c, abs=0.01)
+    assert lay.m_i == pytest.approx(fc.RECONSTRUCTED.m_i, abs=0.01)
+    assert lay.reduced_length == pytest.approx(fc.RECONSTRUCTED.reduced_length, abs=0.01)
     assert ev["shift1"] == pytest.approx(0.21, abs=1e-3)
