@@ -13,7 +13,9 @@ code; `build_parser` discovers them (`cases` and `validate` first, the rest by n
 | `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
 | `transient`    | `tpjb orbit`, `simulate`, `startup` |
 
-Bad input is an `InputError`: `main` prints it on one line and returns 2.
+Every command that takes a case also takes `--model KEY=VALUE,...` (`_model_option`: the
+paper-literal model options, as a variant case file). Bad input is an `InputError`: `main` prints
+it on one line and returns 2.
 """
 
 from __future__ import annotations
@@ -31,9 +33,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(prog="tpjb", description="Tilting-pad journal bearing models")
     sub = parser.add_subparsers(dest="command", required=True)
-    names = sorted(info.name for info in pkgutil.iter_modules(pkg.__path__))
+    names = sorted(info.name for info in pkgutil.iter_modules(pkg.__path__)
+                   if not info.name.startswith("_"))      # _modules are helpers, not commands
     for name in [n for n in _FIRST if n in names] + [n for n in names if n not in _FIRST]:
         importlib.import_module(f"{pkg.__name__}.{name}").register(sub)
+    from tpjb.validation.cli import _model_option
+
+    for p in sub.choices.values():            # every command that takes a case gets --model
+        if any(a.dest in ("case", "cases") for a in p._actions):
+            p.add_argument("--model", metavar="KEY=VALUE,...", help=_model_option.HELP)
     return parser
 
 
@@ -43,6 +51,9 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)   # the command line, for reports
     try:
+        from tpjb.validation.cli import _model_option
+
+        _model_option.apply(args)
         return args.func(args)
     except InputError as exc:
         print(f"tpjb {args.command}: {exc}", file=sys.stderr)
