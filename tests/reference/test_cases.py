@@ -77,8 +77,10 @@ def test_table1_si_values_are_hand_conversions():
     assert (b.preload, b.pivot_offset) == (0.2, 0.5)
     assert b.lubricant.viscosity == pytest.approx(3.0e-6 * REYN, rel=RTOL)  # 0.020684 Pa s
     assert b.pad_thickness == pytest.approx(0.75 * INCH, rel=RTOL)
-    assert b.pivot.kind == "ball_socket"
-    assert b.pivot.effective_radius == pytest.approx(0.5 * 0.51 / 0.01 * INCH, rel=1e-9)
+    assert b.pivot.kind == "rigid"          # calibrated (C6); the prior variant keeps the socket
+    prior = cases.load(T1P).bearing().pivot
+    assert prior.kind == "ball_socket"
+    assert prior.effective_radius == pytest.approx(0.5 * 0.51 / 0.01 * INCH, rel=1e-9)
     # LBP for a downward load: pivots at -45, 45, 135, 225 deg, symmetric about -y
     assert [a / DEG for a in b.pivot_angles_rad] == pytest.approx([-45, 45, 135, 225], rel=RTOL)
     op = case.operating
@@ -151,7 +153,8 @@ def test_every_builtin_value_is_cited(name):
     for path, value in leaves:
         assert isinstance(value, dict), f"{name}: {path} has no source"
         src = value["source"]
-        assert src.startswith(("Armentrout 2022", "chosen here:", "inferred from Armentrout 2022")), \
+        assert src.startswith(("Armentrout 2022", "chosen here:", "inferred from Armentrout 2022",
+                               "calibrated:")), \
             f"{name}: {path} source {src!r}"
         assert case.sources[path] == src
 
@@ -185,6 +188,7 @@ def test_toml_syntax_error_names_the_file(tmp_path):
 
 # ---- validation rules (each names file, key path, value and the allowed range) ------------------
 T1 = "table1_bearing"
+T1P = "table1_bearing_prior"          # a variant (extends table1_bearing) with a ball-in-socket pivot
 ALT = "compressor_alternate_bearings"
 
 
@@ -215,13 +219,16 @@ ALT = "compressor_alternate_bearings"
     (T1, '"2000 lbf"', '"-2000 lbf"', "operating.rotating_loads[1]", "'-2000 lbf'", ">= 0"),
     (T1, '"1000 lb"', '"0 lb"', "operating.journal_mass.example", "'0 lb'", "> 0"),
     (T1, '"0 psi"', '"10 psi"', "bearing.example.lubricant.cavitation_pressure", "'10 psi'", "<= 0"),
-    (T1, '"0.51 in"', '"0.49 in"', "bearing.example.pivot.socket_radius", "'0.49 in'",
+    (T1P, '"0.51 in"', '"0.49 in"', "bearing.example.pivot.socket_radius", "'0.49 in'",
      "> the ball radius"),
-    (T1, 'value = "ball_socket"', 'value = "needle"', "bearing.example.pivot.kind", "'needle'",
+    (T1P, 'value = "ball_socket"', 'value = "needle"', "bearing.example.pivot.kind", "'needle'",
      "one of"),
-    (T1, 'poisson = { value = 0.3, source = "chosen here: steel (',
+    (T1P, 'poisson = { value = 0.3, source = "chosen here: steel (',
      'poisson = { value = 0.5, source = "chosen here: steel (', "bearing.example.pivot.poisson",
      "0.5", "< 0.5"),
+    (T1, 'kind = { value = "rigid", source = "',
+     'radius = { value = "0.5 in", source = "x" }\nkind = { value = "rigid", source = "',
+     "bearing.example.pivot.radius", "'0.5 in'", "not used"),
     (T1, 'value = "LBP"', 'value = "LBX"', "bearing.example.pads.orientation", "'LBX'", "'LOP'"),
     (T1, 'value = "ccw"', 'value = "clockwise"', "bearing.example.rotation", "'clockwise'", "'cw'"),
     (T1, '"0.75 in"', '"0 in"', "bearing.example.pads.thickness", "'0 in'", "> 0"),

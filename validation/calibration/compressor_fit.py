@@ -667,7 +667,7 @@ def write_cases(folder, layout: Layout = FITTED, prov: Provenance = Provenance()
         path = Path(folder) / f"{doc['case']['name']}.toml"
         full = doc
         if base is not None:
-            base_doc = raw_case(*base, variant)
+            base_doc = raw_case(base[0], variant, base[1])
             case = {"name": doc["case"]["name"], "extends": base_doc["case"]["name"],
                     "summary": f"{base_doc['case']['summary']}: {prov.why}"}
             doc = {"case": case, **{k: v for k, v in overrides(doc, base_doc).items() if k != "case"}}

@@ -178,13 +178,13 @@ def fit_stage2(best: Reading, log=sys.stdout) -> list[dict]:
         cache = {}
 
         def f(p):
-            vals = compressor_values(with_pivot(rd, kind, p), pi.FIT, stability=False)
+            vals = compressor_values(with_pivot(rd, kind, p), pi.FIT, stability=False, share=True)
             cache[p] = vals
             return objective(vals, STAGE1_KEYS)
 
-        res = minimize_scalar(f, bounds=bounds, method="bounded", options={"xatol": 0.01})
+        res = minimize_scalar(f, bounds=bounds, method="bounded", options={"xatol": 0.02})
         final = with_pivot(rd, kind, float(res.x))
-        vals = compressor_values(final, pi.FULL, stability=True)
+        vals = compressor_values(final, pi.STAGE2, stability=True)
         row = {"label": label, "pivot": list(final.compressor_pivot), "J": objective(vals, STAGE2_KEYS),
                **{k: _plain(vals[k]) for k in STAGE2_KEYS},
                "onset_rpm": _plain(vals["response_original"].onset_rpm),

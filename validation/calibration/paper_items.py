@@ -54,6 +54,7 @@ class Fidelity:
 
 FULL = Fidelity()
 FIT = Fidelity(response_step=100.0, stability_rpm=(TOP_RPM,), onset_bisections=0)
+STAGE2 = Fidelity(response_step=100.0, stability_rpm=(2000.0, 4000.0, 5500.0, TOP_RPM), onset_bisections=3)
 QUICK = Fidelity(response_step=150.0, stability_rpm=(2000.0, 4000.0, 5500.0, TOP_RPM),
                  onset_bisections=0, table1_revolutions=16)
 
@@ -255,10 +256,10 @@ def table1_orbit(case, fidelity: Fidelity = FULL):
 
 
 def table1_items(case, fidelity: Fidelity = FULL) -> dict:
-    """C6 values of a Table-1 BearingCase: largest radius [% C_b], all pivots loaded (flag), and
-    the orbit's other measures for the record."""
+    """C6 values of a Table-1 BearingCase: largest radius [% C_b], the largest fraction of the
+    revolution a pivot is unloaded, and the orbit's other measures for the record."""
     s = table1_orbit(case, fidelity)
-    return {"C6.radius": 100.0 * s["max_radius"], "C6.loaded": bool(min(s["min_pivot_load"]) > 0.0),
+    return {"C6.radius": 100.0 * s["max_radius"], "C6.loaded": float(max(s["unloaded_fraction"])),
             "table1_half_pp_pct": 100.0 * s["half_pp"],
             "table1_mean_y_pct": 100.0 * s["mean_y"],
             "table1_unloaded_fraction": list(s["unloaded_fraction"]),

@@ -24,7 +24,9 @@ PRIOR = Reading(
 CALIBRATED = PRIOR.with_(
     name="calibrated",
     layout=FITTED,
-    compressor_pivot=("sphere", 1.0 * INCH, None), damping_1987="bearing model")
+    compressor_pivot=("sphere", 1.0 * INCH, None), damping_1987="bearing model",
+    damping_1987_values={"coupling_end": 422.0, "impeller_end": 1500.1},
+    table1_pivot=("rigid", 0.0, None))
 
 # ---- writing the case files -------------------------------------------------------------------------
 CALIBRATED_WHY = ("paper_fit stage 1: fitted to the 1987 critical shifts and dynamic-load changes and "

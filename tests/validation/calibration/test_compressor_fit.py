@@ -79,17 +79,18 @@ def test_toml_writer_round_trips(tmp_path):
 @pytest.mark.parametrize("a_c, a_i, length, position", [(9.0, 13.0, 6.0, 0.0), (11.24, 17.5, 12.52, 0.33),
                                                           (12.5, 15.0, 14.35, 0.0)])
 def test_solve_masses_closes_the_statics_like_the_nested_root_search(a_c, a_i, length, position):
-    """The closed-form masses close 625 lbm and 770 / -145 lbf on the FE statics (to the solve's
-    round-off, 1e-9 of the load), and agree with the independent route of `solve_coupling_mass`
-    (two nested Brent searches on the overhang and the coupling mass, xtol 1e-5 in / 1e-4 lbm:
-    masses to 0.01 lbm)."""
+    """The closed-form masses close 625 lbm and 770 / -145 lbf on the FE statics, and agree with
+    the independent route of `solve_coupling_mass` (two nested Brent searches on the overhang and
+    the coupling mass, xtol 1e-5 in / 1e-4 lbm: masses to 0.01 lbm). The case text carries the
+    masses to 6-7 significant digits (at most 5e-5 lbm off each), so the rebuilt rotor closes the
+    weight to 1e-3 lbm and the loads to 1e-3 lbf (each mass's error times a lever arm below 2)."""
     lay = fc.solve_masses(replace(fc.Layout(), a_c=a_c, a_i=a_i, reduced_length=length,
                                   reduced_position=position))
     mach = fc.build_case(lay, "original").machine
     loads = fc.static_bearing_loads(mach)
-    assert rotor_mass(mach.rotor) / LB == pytest.approx(625.0, rel=1e-9)
-    assert loads["impeller_end"] / LBF == pytest.approx(770.0, rel=1e-9)
-    assert loads["coupling_end"] / LBF == pytest.approx(-145.0, rel=1e-8)
+    assert rotor_mass(mach.rotor) / LB == pytest.approx(625.0, abs=1e-3)
+    assert loads["impeller_end"] / LBF == pytest.approx(770.0, abs=1e-3)
+    assert loads["coupling_end"] / LBF == pytest.approx(-145.0, abs=1e-3)
     other = fc.solve_coupling_mass(replace(fc.Layout(), a_c=a_c, reduced_length=length,
                                            reduced_position=position), a_i)
     assert other.m_c == pytest.approx(lay.m_c, abs=0.01)
@@ -98,7 +99,7 @@ def test_solve_masses_closes_the_statics_like_the_nested_root_search(a_c, a_i, l
 
 def test_solve_masses_refuses_a_layout_without_positive_masses():
     with pytest.raises(ValueError, match="must be > 0"):
-        fc.solve_masses(replace(fc.Layout(), a_c=9.0, a_i=12.0))
+        fc.solve_masses(replace(fc.Layout(), a_c=13.0, a_i=10.0))   # impeller too close: m_c < 0
 
 
 def test_criticals_are_mesh_converged():

@@ -27,7 +27,8 @@ def test_residual_rules_of_values_bands_and_flags():
     f = Evidence("f", "", "flag", True, 1.0, "")
     assert f.residual(True) == 0.0 and f.residual(False) == FLAG_MISS
     assert math.isnan(v.residual(None))
-    assert objective({"C2.shift1": 25.0, "C4.stable": False}) == pytest.approx(2.0**2 + FLAG_MISS**2)
+    assert objective({"C2.shift1": 25.0, "C4.stable": False, "C6.loaded": 0.1}) == pytest.approx(
+        2.0**2 + FLAG_MISS**2 + 2.0**2)
     assert len(BY_KEY) == len(EVIDENCE)            # unique keys
 
 
@@ -51,10 +52,10 @@ def test_fall_off_rule():
     assert pi.falls_off(np.linspace(peak, 0.6, 20))
     assert not pi.falls_off(np.linspace(peak, 0.95, 20))                    # no visible drop
     tail = np.linspace(peak, 0.6, 20)
-    tail[10:12] += 0.03                                                     # a 3 % bump
+    tail[10:12] += 0.05          # a bump 2.9 % above the running minimum (steps of 2.1 %)
     assert not pi.falls_off(tail)
     tail = np.linspace(peak, 0.6, 20)
-    tail[10] += 0.01                                                        # a 1 % ripple
+    tail[10] += 0.03             # a ripple 0.9 % above the running minimum
     assert pi.falls_off(tail)
     assert not pi.falls_off(np.r_[np.linspace(peak, 0.5, 10), np.linspace(0.5, 0.89, 10)])
 
@@ -71,6 +72,7 @@ def test_case_files_carry_the_recorded_readings(reading, names):
     """The built-in cases are what the calibrated record builds and the prior variants what the
     prior record builds: no input differs beyond 1e-9 relative."""
     assert frozen_differences(reading, names) == []
+    assert frozen_differences(rec.CALIBRATED if reading is rec.PRIOR else rec.PRIOR, names) != []
 
 
 def test_prior_variants_extend_the_built_in_cases():

@@ -36,7 +36,7 @@ from tpjb.validation.calibration import paper_items as pi
 from tpjb.validation.calibration import paper_readings as pr
 from tpjb.validation.calibration import paper_record as rec
 from tpjb.validation.calibration.paper_evidence import EVIDENCE, objective
-from tpjb.validation.registry import StudyResult, check, study
+from tpjb.validation.registry import CalibrationRow, StudyResult, check, study
 
 FROZEN_RTOL = 1e-9
 BUILT_IN = ("compressor_original", "compressor_reduced", "table1_bearing")
@@ -63,9 +63,10 @@ def differences(a, b, path: str = "", rtol: float = FROZEN_RTOL) -> list[str]:
 
 
 def frozen_differences(reading, names) -> list[str]:
-    """Inputs of the case files `names` (original, reduced, table1) that differ from what
-    `reading` builds."""
-    built = pr.apply_compressor(reading)
+    """Inputs of the case files `names` (original, reduced, table1; "_prior" names are the prior
+    variants) that differ from what `reading` builds."""
+    prov = rec.prior_provenance() if names[0].endswith("_prior") else rec.calibrated_provenance()
+    built = pr.apply_compressor(reading, prov=prov)
     files = [cases.load(n) for n in names]
     out = []
     for v, c in zip(("original", "reduced"), files[:2]):
@@ -99,6 +100,22 @@ def calibration_rows(calibrated: dict, prior: dict) -> list[dict]:
                      "model_prior": _fmt(prior[e.key]), "residual_prior": round(rp, 3),
                      "verdict": "reproduced" if abs(rc) <= 1.0 else "not reproduced"})
     return rows
+
+
+def calibration_table(calibrated: dict, prior: dict) -> list[CalibrationRow]:
+    """The report's calibration rows: residuals in the item's unit (model - paper, or the distance
+    to a band), flags without a residual; verdict "agrees" when |r| <= 1 tolerance."""
+    out = []
+    for e in EVIDENCE:
+        model = {"calibrated": _fmt(calibrated[e.key]), "prior": _fmt(prior[e.key])}
+        residual = {} if e.kind == "flag" else {
+            k: e.residual(v[e.key]) * e.tolerance for k, v in (("calibrated", calibrated), ("prior", prior))}
+        rc = e.residual(calibrated[e.key])
+        out.append(CalibrationRow(
+            item=f"{e.key} [{e.unit}] (tolerance {e.tolerance:g})" if e.kind != "flag" else e.key,
+            statement=e.statement, paper=e.paper_text(), model=model, residual=residual,
+            verdict="not evaluable" if rc != rc else ("agrees" if abs(rc) <= 1.0 else "disagrees")))
+    return out
 
 
 def details(vals: dict, tag: str) -> dict:
@@ -144,8 +161,6 @@ def run(quick: bool = False) -> StudyResult:
     msg = (f"{msg}; J calibrated {j_cal:.3g} vs prior {j_pri:.3g}; {int(metrics['items_reproduced_calibrated'])}"
            f"/{len(EVIDENCE)} items reproduced (not: {', '.join(missed) or 'none'})"
            + (f"; case files differ from the record: {bad}" if bad else ""))
-    result = StudyResult(name="paper-calibration", passed=passed, metrics=metrics,
-                         tolerances=tolerances, table=table, message=msg)
-    if hasattr(result, "calibration"):
-        result.calibration = rows
-    return result
+    return StudyResult(name="paper-calibration", passed=passed, metrics=metrics,
+                       tolerances=tolerances, table=table, message=msg,
+                       calibration=calibration_table(cal, pri))
