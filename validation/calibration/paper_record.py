@@ -28,6 +28,35 @@ CALIBRATED = PRIOR.with_(
     damping_1987_values={"coupling_end": 422.0, "impeller_end": 1500.1},
     table1_pivot=("rigid", 0.0, None))
 
+# The fitted inputs in words (keys: paper_readings.FREE_INPUTS names), for the study's table.
+CALIBRATED_TEXT = {
+    "compressor pivot": "sphere on flat (Eq. 4), R1 1.0 in impeller end / 0.8 in coupling end (stage 1)",
+    "oil viscosity reading": "measured at 150 F, 31.8 cSt (stage 2: the VG 32 grade reading moves the "
+                             "peak to 6930 rpm, J 317)",
+    "film equation": "parabolic (stage 2: literal gives J 5.37 vs 5.25, not preferred)",
+    "cavitation": "bounded, p >= 0 (stage 2)",
+    "pad inertia": "contact (stage 2)",
+    "impeller overhang a_i": "17.5 in (stage 1; at the upper end of its range)",
+    "coupling overhang a_c": "11.24 in, coupling 49.3 lbm (stage 1; masses from the statics)",
+    "2.8 in part of the body": "12.52 in at position 0.33 (stage 1)",
+    "1987 response damping": "bearing model: 1500.1 / 422.0 lbf s/in (impeller / coupling end)",
+    "Table-1 pivot": "rigid (stage 3: every Hertz pivot up to R_eff 2000 in unloads the top pads)",
+    "Table-1 journal mass": "1000 lbm (stage 3: C6 moves by under 0.5 points over 1-1000 lbm; prior kept)",
+}
+PRIOR_TEXT = {
+    "compressor pivot": "ball in socket R1 0.5 / 0.4 in, R2/R1 1.02 (R_eff 25.5 / 20.4 in)",
+    "oil viscosity reading": "measured at 150 F, 31.8 cSt",
+    "film equation": "parabolic", "cavitation": "bounded, p >= 0", "pad inertia": "contact",
+    "impeller overhang a_i": "15.0 in (C1/C2 fit bound)",
+    "coupling overhang a_c": "12.0 in, coupling 27.97 lbm",
+    "2.8 in part of the body": "13.03 in at position 0 (next to the coupling journal)",
+    "1987 response damping": "none",
+    "Table-1 pivot": "ball in socket R1 0.5 in, R2/R1 1.02", "Table-1 journal mass": "1000 lbm",
+}
+# Records of the fit (`paper_fit --stage 2 / 3` output, rounded), reported by the full study.
+STAGE2_RECORD: list = []
+STAGE3_RECORD: list = []
+
 # ---- writing the case files -------------------------------------------------------------------------
 CALIBRATED_WHY = ("paper_fit stage 1: fitted to the 1987 critical shifts and dynamic-load changes and "
                   "the first-mode peaks of the original and reduced machines, C2-C5")
