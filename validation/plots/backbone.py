@@ -6,9 +6,9 @@ StudyResult's `data`); nothing is computed here but unit conversion.
             radius |r_f| / C_b, one column per bearing, one line per reading; the linear model's
             value at zero amplitude as a marker on the axis, a cross at the last orbit before a
             film contact.
-        backbone_split.png: the "built-in" reading's K and C of the whole bearing, the film and
-            the pivot (series parts, 1/Z = 1/Z_film + 1/Z_pivot) against |r_f| / C_b, one column
-            per bearing.
+        backbone_split.png: the "built-in" reading's K (log scale when all positive) and C of the
+            whole bearing, the film and the pivot (series parts, 1/Z = 1/Z_film + 1/Z_pivot)
+            against |r_f| / C_b, one column per bearing.
 """
 
 from __future__ import annotations
@@ -65,15 +65,19 @@ def _split(data, path, reading: str = "built-in") -> str:
     fig, axes = new_figure(2, max(1, len(names)), size=(4.2 * max(1, len(names)), 7.0))
     for j, name in enumerate(names):
         c = data.curve(name, reading)
+        positive = True
         for part, style in (("eff", "k-"), ("film", "b--"), ("pivot", "r:")):
             o, k, cc = c.series(part)
             finite = [math.isfinite(v) for v in k]
             if not any(finite):
                 continue
+            positive = positive and bool(min(k[finite]) > 0)
             axes[0, j].plot(o[finite], k[finite] / LBF_PER_IN, style, marker="o", ms=3,
                             label=part)
             axes[1, j].plot(o[finite], cc[finite] / LBF_S_PER_IN, style, marker="o", ms=3,
                             label=part)
+        if positive and c.points:
+            axes[0, j].set_yscale("log")         # pivot and film K differ by up to 100 x
         axes[0, j].set_title(f"{name} ({reading}): K", fontsize=9)
         axes[1, j].set_title(f"{name} ({reading}): C", fontsize=9)
         axes[0, j].set_ylabel("K [lbf/in]")

@@ -96,8 +96,9 @@ def test_series_split_adds_compliances_and_rigid_pivot_is_infinite():
     r_f, p_f, f_f = 1e-6 + 2e-7j, 2e-7 - 1e-7j, -300.0 - 150j
     Z, Zf, Zp = wi.split_compliance(r_f, p_f, f_f)
     assert abs(1 / Z - (1 / Zf + 1 / Zp)) < 1e-14 * abs(1 / Z)
-    Z, Zf, Zp = wi.split_compliance(r_f, 0j, f_f)
-    assert math.isinf(Zp.real) and abs(Zf - Z) < 1e-15 * abs(Z) and wi.pivot_share(Z, Zp) == 0
+    for locked in (0j, 1e-13 * r_f):               # a locked translation, exact or round-off
+        Z, Zf, Zp = wi.split_compliance(r_f, locked, f_f)
+        assert math.isinf(Zp.real) and Zf == Z and wi.pivot_share(Z, Zp) == 0
     assert abs(wi.pivot_share(Z, 2 * Z) - 0.5) < 1e-15
 
 

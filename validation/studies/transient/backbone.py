@@ -56,6 +56,31 @@ over the orbits reached (points in increasing orbit size v_0 ... v_m; steps s_i 
 "flat" when every |v_i - v_0| <= 0.05 |v_0|; else "hardens" when g > 0.05 and no step < -0.05;
 "softens" when g < -0.05 and no step > +0.05; else "mixed". A rigid pivot's part is "rigid".
 
+Measured (full run; K in klbf/in from the smallest orbit to the largest reached)
+-------------------------------------------------------------------------------
+Table-1 bearing: K_eff hardens for every reading (built-in and socket-1.02: 675 -> 1255 at
+75 % C_b; rigid 543 -> 1647 at 57 %; sphere-0.5in 443 -> 601; sphere-2in 535 -> 799;
+no-cavitation and suction-1atm 675 -> 1296; literal-film 720 -> 1345), while C_eff falls (built-in
+3153 -> 2542 lbf s/in). Built-in split: the film hardens (K_film 369 -> 1207) and its damping
+grows (3864 -> 5007 lbf s/in); the pivot part softens once the upper pivots start to unload, at
+about 10 % C_b (K_pivot 5046 -> 3124 at 36 %, unloaded 24-53 % of the revolution), then recovers
+(3801 at 75 %): "mixed". Impeller end: hardens (built-in 1538 -> 2509 at 74 %, K_film 932 ->
+2128, K_pivot 8454 -> 5298; rigid 1688 -> 4387; sphere-2in 1296 -> 1503; literal-film 1678 ->
+2729), except on 0.5 in spheres ("mixed", 1072 -> 1028 at 106 %), where film hardening and pivot
+softening cancel. Coupling end (145 lbf up, two dry bottom pads, linear half-speed whirl damping
+ratio 0.023): "flat" (309 -> 315) up to 4 % C_b. Its film is nearly pure damping (K_film 11,
+b = Omega C_film = 824), and in series with the pivots (K_pivot 1863) that becomes stiffness:
+Re[i b k / (i b + k)] = b^2 k / (b^2 + k^2) = 306. At the next load the synchronous orbit is no longer an
+attractor: a half-speed whirl grows over a few revolutions and ends in a film contact on a dry
+bottom pad (first contact at 191 lbf rotating load; rigid 142, socket-1.02 196, literal-film
+221, sphere-2in 167 lbf after softening 412 -> 341 to 11 % C_b). On 0.5 in spheres, without the
+cavitation bound and with -1 atm suction the linearised coupling end is already unstable
+(damping ratio -0.009, -0.005, -0.005): not swept. So in this model the film stiffens with
+amplitude, as Armentrout 2022 says, and on the Table-1 and impeller-end bearings the whole
+bearing does too; what softens is the pivot part (where it wins, on 0.5 in spheres) and the
+effective damping. A falling response peak of the compressor is not a softening of these
+bearings' K_eff in the bearing-only setting.
+
 Linear limit and judged metrics
 -------------------------------
 * ``linear_limit_<bearing>_<reading>``: |Z_0 - Z_lin| / |Z_lin|. Z_lin is the linear model's
@@ -77,6 +102,12 @@ Linear limit and judged metrics
   (and their stiffness, which grows with load, by about as much) and their first harmonic
   |g_f| / |f_f| is force the linear model leaves out; both are measured on the smallest orbit
   (``off_path_*``) and are 0 when every pad is in the load path.
+  Judged only where the linear model applies at both orbits: no pivot of a load-path pad
+  unloads during the revolution (``linear_regime_*`` = 1). A pad whose static pivot load is
+  almost nil separates at any amplitude (the Table-1 bearing on 2 in spheres: the top pads'
+  pivots carry 0.13 N, their film 10.1 N against 10.0 N of pad weight, and unload half of every
+  revolution at 0.5 % C_b); there Z(A) is not smooth in A at 0 (it moves by 3 % between 0.5 % and
+  1 % C_b), the A^2 extrapolation does not hold, and the difference is reported, not judged.
   Reported with it: the same Richardson limit for the pivot's compliance share Z / Z_pivot
   against the linear model's (``linear_limit_pivot_*``, absolute), and the backward ratio
   |r_b| / |r_f| of the smallest orbit and of the linear orbit (``backward_ratio_*``).
@@ -314,6 +345,7 @@ class WhirlPoint:
     speed: float
     off_path_share: float          # |f_f of the pads off the load path| / |f_f|
     off_path_static: float         # |their mean force| / |W|
+    separating: bool               # a load-path pad's pivot unloads during the revolution
     force_balance: float
     periodicity: float
     revolutions: int
@@ -373,6 +405,7 @@ def measure(result, system: BearingSystem, target: float, samples: int) -> Whirl
         rotating_load=system.rotating_load, target=target, orbit=abs(r_f) / C,
         backward_ratio=abs(r_b) / abs(r_f), Z=Z, Z_film=Z_film, Z_pivot=Z_piv, speed=w,
         off_path_share=abs(g_f) / abs(f_f), off_path_static=abs(g0) / abs(W),
+        separating=bool(np.any(np.asarray(summ["unloaded_fraction"])[carrying] > 0)),
         force_balance=abs(f0 + W) / abs(W), periodicity=float(result.metadata["periodicity"]),
         revolutions=int(result.metadata.get("revolutions_total", result.metadata["revolutions"])),
         extrapolations=int(result.metadata.get("extrapolations", 0)), max_radius=summ["max_radius"],
@@ -502,7 +535,8 @@ def _rows(curve: BackboneCurve) -> list[dict]:
             "K_pivot_lbf_in": kp / LBF_PER_IN, "C_pivot_lbf_s_in": cp / LBF_S_PER_IN,
             "unloaded_fraction": list(p.unloaded_fraction),
             "peak_pivot_lbf": [f / LBF for f in p.peak_pivot_load],
-            "min_film_mil": p.min_film / MIL, "periodicity": p.periodicity,
+            "min_film_mil": p.min_film / MIL, "separating": p.separating,
+            "periodicity": p.periodicity,
             "force_balance": p.force_balance, "revolutions": p.revolutions,
             "extrapolations": p.extrapolations, "wall_s": p.wall_s})
     v = curve.verdicts()
@@ -535,8 +569,10 @@ def _metrics(curve: BackboneCurve, metrics: dict, tolerances: dict) -> None:
         z0, bound = curve.limit
         metrics[f"linear_limit_{tag}"] = abs(z0 - lin.Z) / abs(lin.Z)
         off_path = pts[0].off_path_share + pts[0].off_path_static
-        tolerances[f"linear_limit_{tag}"] = bound / abs(lin.Z) + NUMERICAL_FLOOR + off_path
         p1, p2 = pts[:2]
+        metrics[f"linear_regime_{tag}"] = float(not (p1.separating or p2.separating))
+        if not (p1.separating or p2.separating):
+            tolerances[f"linear_limit_{tag}"] = bound / abs(lin.Z) + NUMERICAL_FLOOR + off_path
         s0, _ = wi.richardson(p1.orbit, wi.pivot_share(p1.Z, p1.Z_pivot),
                               p2.orbit, wi.pivot_share(p2.Z, p2.Z_pivot))
         metrics[f"linear_limit_pivot_{tag}"] = abs(s0 - wi.pivot_share(lin.Z, lin.Z_pivot))

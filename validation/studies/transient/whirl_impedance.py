@@ -147,16 +147,17 @@ def pivot_displacement(xi: np.ndarray, phi: np.ndarray, carrying=None) -> np.nda
     return u[..., 0] + 1j * u[..., 1]
 
 
-def split_compliance(r_f: complex, r_piv_f: complex, f_f: complex) -> tuple[complex, complex, complex]:
+def split_compliance(r_f: complex, r_piv_f: complex, f_f: complex,
+                     rigid_below: float = 1e-12) -> tuple[complex, complex, complex]:
     """(Z, Z_film, Z_pivot) from the forward components of journal displacement r_f [m], pivot
     displacement r_piv_f [m] and film force f_f [N]: Z = -f_f / r_f, 1/Z = 1/Z_film + 1/Z_pivot
     with 1/Z_pivot = -r_piv_f / f_f (module docstring). Z_pivot is complex infinity (inf + 0j)
-    when the pivot does not move (rigid)."""
+    when the pivot does not move: |r_piv_f| <= rigid_below |r_f| (round-off of a locked pad
+    translation; a Hertz pivot moves by 1e-3 of the orbit or more)."""
     Z = -f_f / r_f
-    H_piv = -r_piv_f / f_f
-    H_film = -(r_f - r_piv_f) / f_f
-    Z_piv = complex(math.inf, 0.0) if H_piv == 0 else 1.0 / H_piv
-    return Z, 1.0 / H_film, Z_piv
+    if abs(r_piv_f) <= rigid_below * abs(r_f):
+        return Z, Z, complex(math.inf, 0.0)
+    return Z, -f_f / (r_f - r_piv_f), -f_f / r_piv_f
 
 
 def pivot_share(Z: complex, Z_pivot: complex) -> complex:
