@@ -10,7 +10,7 @@ from tpjb.validation.registry import STATUSES, Study, StudyResult, _REGISTRY, av
 
 def test_every_registered_study_lives_below_studies():
     studies = available()
-    assert len(studies) == 26
+    assert len(studies) == 27
     for name, s in studies.items():
         assert s.func.__module__.startswith("tpjb.validation.studies."), (name, s.func.__module__)
 

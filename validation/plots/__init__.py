@@ -12,5 +12,6 @@ Every figure is written by `figure.save` (atomic: temporary file, then `os.repla
 | `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
 | `transient`    | `tpjb orbit`, `simulate`, `startup`; study `startup-vs-linear` |
 | `stability`    | studies `compressor-stability`, `instability-growth` |
+| `backbone`     | study `backbone` (effective K, C vs orbit size; film / pivot split) |
 | `sensitivity`  | studies `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
 """
