@@ -89,3 +89,22 @@ def test_recorded_1987_damping_is_the_calibrated_bearing_models():
     got = pi.bearing_model_damping(cases.load("compressor_original"))
     for name, lbf_s_in in rec.CALIBRATED.damping_1987_values.items():
         assert got[name] / 175.126835246 == pytest.approx(lbf_s_in, abs=0.05 + 1e-6 * lbf_s_in)
+
+
+def test_quick_study_reports_every_item_for_both_readings():
+    """The study computes every item from the case files for both readings; its software checks
+    pass (the files are the record; the committed fit does not worsen J), and its calibration rows
+    carry each item's residual in the item's unit = normalised residual x tolerance."""
+    from tpjb.validation.studies.compressor.paper_calibration import run
+
+    r = run(quick=True)
+    assert r.passed, r.message
+    assert [row.item.split(" ")[0] for row in r.calibration] == [e.key for e in EVIDENCE]
+    items = {row["item"]: row for row in r.table if row["part"] == "items"}
+    for row in r.calibration:
+        key = row.item.split(" ")[0]
+        e = BY_KEY[key]
+        if e.kind != "flag":
+            assert row.residual["calibrated"] == pytest.approx(items[key]["residual_calibrated"] * e.tolerance,
+                                                               abs=1e-3 * e.tolerance)
+    assert r.metrics["objective_calibrated"] <= r.metrics["objective_prior"]

@@ -66,7 +66,7 @@ def _rigid(b):
 
 
 def _fixed(b):
-    return dataclasses.replace(b, kind="fixed")
+    return dataclasses.replace(b, kind="fixed", pad_stop_film=None)   # a pad that cannot tilt needs no stop
 
 
 def _preload(m):
