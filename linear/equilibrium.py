@@ -463,6 +463,11 @@ def _solve_equilibrium(bearing: Bearing, speed: float, load, *, film_backend=Non
         while lam < 1.0:
             target = min(1.0, lam + dlam)
             q_t, ok_t, norm = attempt(q_c, target)
+            if not ok_t and lam == 0.0:
+                # The zero-load state can be degenerate (zero preload: centred journal, parallel
+                # pressureless films, K = 0) and then carries no information about the loaded
+                # branch: start the first step cold (journal shifted along the load) instead.
+                q_t, ok_t, norm = attempt(np.zeros(n), target)
             steps += 1
             if ok_t:
                 q_c, lam = q_t, target

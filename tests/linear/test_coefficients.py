@@ -14,7 +14,10 @@ from tpjb.nonlinear.bearing import Pivot
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import cases
 
-CASE = cases.load("table1_bearing")
+# The Table-1 bearing on its compliant ball-in-socket pivot (the prior reading): these tests exercise
+# the pivot DOFs (Hertz stiffness on the xi diagonal, pads lifting off their pivots), which the
+# calibrated case (rigid pivots) does not have.
+CASE = cases.load("table1_bearing_prior")
 B = CASE.bearing()
 SPEED = CASE.operating.speed
 W = np.array(CASE.operating.static_loads["example"])

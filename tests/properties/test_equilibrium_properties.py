@@ -43,7 +43,9 @@ def cases(draw):
 # kink (load residual 1.05e-9 W, step-dependent C); (2) the same with a 6-pad bearing (K, C off by
 # 1e-3); (3) a cell of a loaded pad on the edge of the cavitated set within one step (K off 1 %);
 # (4), (5) an offset-pivot pad whose loaded tilt folds as the load grows (continuation stalled at
-# 92 % and 99 %).
+# 92 % and 99 %); (6) zero preload, load exactly along x between two pivots: the continuation's
+# zero-load state (centred, pressureless films) gave no start for its first step (stalled at 0 %;
+# found on the CI machine).
 FORMER = [
     (_bearing(3, 0.25, 0.25, 1.3089969389957472, 2.44140625e-4, 0.015625, 0.5, 0.15625, "LBP", -1),
      100.0, (4074.3665431525205, 0.0)),
@@ -55,6 +57,8 @@ FORMER = [
      100.0, (124339.79929054323, 0.0)),
     (_bearing(3, 0.25, 0.25, 1.5707963267948966, 1.25e-4, 0.046875, 0.59765625, 0.4375, "LBP", 1),
      183.0, (170656.37452627058, 0.0)),
+    (_bearing(3, 0.25, 0.087890625, 1.5707963267948966, 1.25e-4, 0.03125, 0.59375, 0.0, "LBP", 1),
+     996.0, (108845.8946133232, 0.0)),
 ]
 
 
@@ -97,6 +101,7 @@ def _check(case):
 @example(FORMER[2])
 @example(FORMER[3])
 @example(FORMER[4])
+@example(FORMER[5])
 def test_residual_and_step_independence(case):
     _check(case)
 

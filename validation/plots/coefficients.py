@@ -61,7 +61,7 @@ def coefficient_figure(series, units: str, path) -> str:
 
 # ---- coeff-frequency -----------------------------------------------------------------------------
 COLORS = {"default": "tab:blue", "rigid": "tab:orange", "sphere1in": "tab:green"}
-LABELS = {"default": "default (ball in socket)", "rigid": "rigid pivots",
+LABELS = {"default": "prior default (ball in socket)", "rigid": "rigid pivots",
           "sphere1in": "1-in sphere on flat"}
 
 

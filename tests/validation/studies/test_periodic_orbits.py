@@ -46,17 +46,19 @@ def test_extrapolation_needs_five_iterates():
 
 
 def test_coupling_end_orbit_is_periodic_by_the_integrators_own_test():
-    """The 145 lbf coupling end (linear half-speed whirl damping ratio 0.02, multiplier 0.93 per
-    revolution) on a 0.5 % C_b orbit from the linear start (measured: 11 revolutions, against 32
-    for the plain iteration): the extrapolation is used and the
-    orbit it ends on changes by less than the tolerance over one more revolution."""
+    """The 145 lbf coupling end of the prior reading (ball-in-socket pivots: linear half-speed whirl
+    damping ratio 0.02, multiplier 0.93 per revolution) on a 0.5 % C_b orbit from the linear start
+    (measured: 11 revolutions, against 32 for the plain iteration): the extrapolation is used and the
+    orbit it ends on changes by less than the tolerance over one more revolution. The calibrated
+    coupling end (sphere on flat) has a slightly negative half-speed damping ratio (-0.005) on its
+    own: no stable orbit exists there to converge to, so it cannot serve this test."""
     from tpjb.nonlinear.integrate import Tolerance
     from tpjb.nonlinear.runs import run_orbit
     from tpjb.nonlinear.system import BearingSystem
     from tpjb.validation.pipeline.bearing_runs import static_equilibrium
-    from tpjb.validation.studies.transient.backbone import BEARINGS, linear_whirl
+    from tpjb.validation.studies.transient.backbone import BearingSpec, linear_whirl
 
-    spec = [b for b in BEARINGS if b.label == "coupling_end"][0]
+    spec = BearingSpec("coupling_end", "compressor_original_bearings_prior", "coupling_end")
     bearing, mass, load, speed = spec.operating()
     quiet = BearingSystem(bearing, mass, load, speed)
     lin = linear_whirl(bearing, mass, load, speed, quiet.pad_gravity)

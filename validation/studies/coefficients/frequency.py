@@ -3,10 +3,10 @@
 What it computes
 ----------------
 (1) The reduced (pad DOFs eliminated) 2x2 coefficients K(omega), C(omega) of the Table-1 bearing
-    (`tpjb.reference.cases.load("table1_bearing")`, 3600 rpm, 1000 lbf down) at whirl ratios
+    (`tpjb.reference.cases.load("table1_bearing_prior")`, 3600 rpm, 1000 lbf down) at whirl ratios
     omega/Omega = 0, 0.1, 0.25, 0.5, 0.75, 1, 1.5, 2, 3 (`tpjb.linear.coefficients`, Schur complement
-    Z_r = Z_jj - Z_jp Z_pp^-1 Z_pj, K = Re Z_r, C = Im Z_r / omega) for three pivots: the case default
-    (steel ball in socket, R1 = 0.5 in, R2/R1 = 1.02), rigid pivots, and a 1-in-radius steel sphere on
+    Z_r = Z_jj - Z_jp Z_pp^-1 Z_pj, K = Re Z_r, C = Im Z_r / omega) for three pivots: the prior reading's
+    default (steel ball in socket, R1 = 0.5 in, R2/R1 = 1.02; tag "default"), rigid pivots, and a 1-in-radius steel sphere on
     a flat. The whirl ratio where Cxx (= Cyy: four LBP pads with radial-only pad forces make the
     direct terms equal) changes sign is found by a scan of (0, 10] (step 0.01) and Brent's method.
 
@@ -139,8 +139,13 @@ CROSSING_MAX = 10.0                       # whirl ratios scanned for sign change
 
 # ---- set-up -------------------------------------------------------------------------------------
 def table1():
-    """(Bearing, speed Omega [rad/s], static load (W_x, W_y) [N], journal mass [kg]) of Table 1."""
-    case = cases.load("table1_bearing")
+    """(Bearing, speed Omega [rad/s], static load (W_x, W_y) [N], journal mass [kg]) of Table 1.
+
+    The prior reading of the bearing (ball-in-socket pivots): this study is about what a compliant
+    pivot does to the frequency dependence. The calibrated case `table1_bearing` has rigid pivots
+    (chosen by Table-1 evidence, the calibration layer) -- that is the "rigid" variant here.
+    """
+    case = cases.load("table1_bearing_prior")
     return (case.bearing(None), case.operating.speed,
             np.asarray(case.operating.static_loads["example"], dtype=float),
             float(case.operating.journal_masses["example"]))

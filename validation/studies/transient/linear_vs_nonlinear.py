@@ -38,8 +38,10 @@ keeps drifting), which is why the complex difference is the onset measure.
 
 Compressor, two configurations. (a) `compressor_alternate` (reduced rotor, alternate bearings):
 2 oz in at the impeller, five speeds 2000 ... 6300 rpm. (b) `compressor_original` (original rotor
-and bearings), 1 oz in, five speeds 2000 ... 4000 rpm, below its instability onset (4133 rpm,
-study `instability-growth`): its coupling-end bottom pads are dry (fully cavitated film, no tilt
+and bearings), 1 oz in, four speeds 2000 ... 3400 rpm, below its linear instability onset (3609
+rpm for the calibrated case files, `paper-calibration`; at 4000 rpm the transient's orbit still
+changes by 14 % of itself per revolution after 0.5 s, a growing whirl that no synchronous
+comparison can judge): its coupling-end bottom pads are dry (fully cavitated film, no tilt
 stiffness), so this checks the transient against the linear model where pads carry nothing. The
 machine transient (`machine_runs.steady_run`) starts on the linearised machine's synchronous
 orbit about its Newton static equilibrium and runs `run_time` (2 s for (a), 1 s for (b); the
@@ -55,7 +57,7 @@ Judged with the same tolerances: ``compressor_amp_err_max`` (0.02), ``compressor
 (2 deg), ``compressor_mean_err_max`` (0.01: transient journal position vs the linear bearing
 equilibrium under the same load), and ``original_*`` likewise for (b).
 quick: three Table-1 speeds and the onset sweep on four loads, (a) at 3000 and 6300 rpm and (b) at
-3000 and 4000 rpm with 0.5 s runs.
+3000 and 3400 rpm with 0.5 s runs.
 """
 
 from __future__ import annotations
@@ -236,7 +238,7 @@ def run(quick: bool = False) -> StudyResult:
     configs = (("compressor", "compressor_alternate", 2 * OZ_IN,
                 (3000, 6300) if quick else (2000, 3000, 4000, 5000, 6300)),
                ("original", "compressor_original", 1 * OZ_IN,
-                (3000, 4000) if quick else (2000, 2500, 3000, 3500, 4000)))
+                (3000, 3400) if quick else (2000, 2500, 3000, 3400)))
     for tag, case, amount, cspeeds in configs:
         run_time = 0.5 if quick else (2.0 if tag == "compressor" else 1.0)
         crow = [row for sp in cspeeds for row in compressor_compare(sp * RPM, amount, case, run_time)]
