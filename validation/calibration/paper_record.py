@@ -54,8 +54,66 @@ PRIOR_TEXT = {
     "Table-1 pivot": "ball in socket R1 0.5 in, R2/R1 1.02", "Table-1 journal mass": "1000 lbm",
 }
 # Records of the fit (`paper_fit --stage 2 / 3` output, rounded), reported by the full study.
-STAGE2_RECORD: list = []
-STAGE3_RECORD: list = []
+# Stage 2: each discrete alternative from the stage-1 point with its pivot re-fitted (J over C1-C5
+# plus C4.stable). Stage 3: the Table-1 grid; J over C6.radius and C6.loaded as `paper_evidence`
+# defines them (the grid's runs recorded the values; J recomputed from them with that definition:
+# the largest unloaded fraction against 0 +- 0.05). Rigid pivots: J 0.27 at 1 lbm, 0.48 at the
+# prior's 1000 lbm -- within 1, so the prior mass is kept.
+STAGE2_RECORD: list = [
+    {"alternative": 'stage 1 (derived defaults)', "pivot refit": 'sphere R1 1.004 in', "J": 5.25, "C3 impeller %": -47.2, "C3 coupling %": -74.1, "C4 peak rpm": 3993, "C4 falls off": True, "C5 peak rpm": 2735, "onset rpm": 3609, "onset reduced rpm": 3397},
+    {"alternative": 'viscosity: VG 32 grade at 150 F', "pivot refit": 'sphere R1 1.490 in', "J": 317, "C3 impeller %": -44.3, "C3 coupling %": -72.6, "C4 peak rpm": 6930, "C4 falls off": False, "C5 peak rpm": 2738, "onset rpm": 4788, "onset reduced rpm": 4905},
+    {"alternative": 'film: literal (Eqs. 5-7)', "pivot refit": 'sphere R1 0.977 in', "J": 5.37, "C3 impeller %": -46.2, "C3 coupling %": -74.6, "C4 peak rpm": 4027, "C4 falls off": True, "C5 peak rpm": 2739, "onset rpm": 3825, "onset reduced rpm": 3661},
+    {"alternative": 'cavitation: none', "pivot refit": 'sphere R1 1.009 in', "J": 5.26, "C3 impeller %": -47.2, "C3 coupling %": -74.1, "C4 peak rpm": 3993, "C4 falls off": True, "C5 peak rpm": 2735, "onset rpm": 3591, "onset reduced rpm": 3385},
+    {"alternative": 'pad inertia: literal (Eq. 1)', "pivot refit": 'sphere R1 1.004 in', "J": 5.25, "C3 impeller %": -47.2, "C3 coupling %": -74.1, "C4 peak rpm": 3993, "C4 falls off": True, "C5 peak rpm": 2735, "onset rpm": 3612, "onset reduced rpm": 3399},
+    {"alternative": 'pivot: ball in socket (R1 0.5 in, R2/R1 fitted)', "pivot refit": 'ball_socket R1 0.500 in, R2/R1 1.0928', "J": 24, "C3 impeller %": -67.4, "C3 coupling %": -78.2, "C4 peak rpm": 4843, "C4 falls off": True, "C5 peak rpm": 2812, "onset rpm": 3875, "onset reduced rpm": 3578},
+    {"alternative": '1987 damping: none', "pivot refit": 'sphere R1 0.992 in', "J": 92.1, "C3 impeller %": 44.3, "C3 coupling %": -85.2, "C4 peak rpm": 3987, "C4 falls off": True, "C5 peak rpm": 2734, "onset rpm": 3607, "onset reduced rpm": 3396},
+]
+STAGE3_RECORD: list = [
+    {"Table-1 pivot": 'sphere on flat R 0.25 in', "journal mass lbm": 1, "J": 354, "C6 radius % C_b": 108.0, "max unloaded fraction": 0.593},
+    {"Table-1 pivot": 'sphere on flat R 0.25 in', "journal mass lbm": 50, "J": 358, "C6 radius % C_b": 108.8, "max unloaded fraction": 0.592},
+    {"Table-1 pivot": 'sphere on flat R 0.25 in', "journal mass lbm": 200, "J": 432, "C6 radius % C_b": 115.9, "max unloaded fraction": 0.653},
+    {"Table-1 pivot": 'sphere on flat R 0.25 in', "journal mass lbm": 1000, "J": 663, "C6 radius % C_b": 151.6, "max unloaded fraction": 0.544},
+    {"Table-1 pivot": 'sphere on flat R 0.5 in', "journal mass lbm": 1, "J": 266, "C6 radius % C_b": 90.9, "max unloaded fraction": 0.593},
+    {"Table-1 pivot": 'sphere on flat R 0.5 in', "journal mass lbm": 50, "J": 267, "C6 radius % C_b": 90.8, "max unloaded fraction": 0.596},
+    {"Table-1 pivot": 'sphere on flat R 0.5 in', "journal mass lbm": 200, "J": 278, "C6 radius % C_b": 96.8, "max unloaded fraction": 0.560},
+    {"Table-1 pivot": 'sphere on flat R 0.5 in', "journal mass lbm": 1000, "J": 381, "C6 radius % C_b": 115.5, "max unloaded fraction": 0.553},
+    {"Table-1 pivot": 'sphere on flat R 1 in', "journal mass lbm": 1, "J": 191, "C6 radius % C_b": 77.4, "max unloaded fraction": 0.546},
+    {"Table-1 pivot": 'sphere on flat R 1 in', "journal mass lbm": 50, "J": 192, "C6 radius % C_b": 78.4, "max unloaded fraction": 0.540},
+    {"Table-1 pivot": 'sphere on flat R 1 in', "journal mass lbm": 200, "J": 205, "C6 radius % C_b": 82.8, "max unloaded fraction": 0.533},
+    {"Table-1 pivot": 'sphere on flat R 1 in', "journal mass lbm": 1000, "J": 241, "C6 radius % C_b": 91.0, "max unloaded fraction": 0.537},
+    {"Table-1 pivot": 'sphere on flat R 2 in', "journal mass lbm": 1, "J": 145, "C6 radius % C_b": 67.1, "max unloaded fraction": 0.510},
+    {"Table-1 pivot": 'sphere on flat R 2 in', "journal mass lbm": 50, "J": 147, "C6 radius % C_b": 67.8, "max unloaded fraction": 0.509},
+    {"Table-1 pivot": 'sphere on flat R 2 in', "journal mass lbm": 200, "J": 149, "C6 radius % C_b": 69.6, "max unloaded fraction": 0.503},
+    {"Table-1 pivot": 'sphere on flat R 2 in', "journal mass lbm": 1000, "J": 158, "C6 radius % C_b": 75.0, "max unloaded fraction": 0.485},
+    {"Table-1 pivot": 'sphere on flat R 4 in', "journal mass lbm": 1, "J": 115, "C6 radius % C_b": 58.8, "max unloaded fraction": 0.479},
+    {"Table-1 pivot": 'sphere on flat R 4 in', "journal mass lbm": 50, "J": 116, "C6 radius % C_b": 59.3, "max unloaded fraction": 0.481},
+    {"Table-1 pivot": 'sphere on flat R 4 in', "journal mass lbm": 200, "J": 117, "C6 radius % C_b": 60.5, "max unloaded fraction": 0.478},
+    {"Table-1 pivot": 'sphere on flat R 4 in', "journal mass lbm": 1000, "J": 121, "C6 radius % C_b": 64.9, "max unloaded fraction": 0.463},
+    {"Table-1 pivot": 'sphere on flat R 12 in', "journal mass lbm": 1, "J": 82.7, "C6 radius % C_b": 50.3, "max unloaded fraction": 0.428},
+    {"Table-1 pivot": 'sphere on flat R 12 in', "journal mass lbm": 50, "J": 83.7, "C6 radius % C_b": 50.7, "max unloaded fraction": 0.430},
+    {"Table-1 pivot": 'sphere on flat R 12 in', "journal mass lbm": 200, "J": 83.1, "C6 radius % C_b": 50.7, "max unloaded fraction": 0.428},
+    {"Table-1 pivot": 'sphere on flat R 12 in', "journal mass lbm": 1000, "J": 89.3, "C6 radius % C_b": 53.8, "max unloaded fraction": 0.433},
+    {"Table-1 pivot": 'sphere on flat R 50 in', "journal mass lbm": 1, "J": 55.9, "C6 radius % C_b": 43.5, "max unloaded fraction": 0.364},
+    {"Table-1 pivot": 'sphere on flat R 50 in', "journal mass lbm": 50, "J": 56, "C6 radius % C_b": 43.6, "max unloaded fraction": 0.364},
+    {"Table-1 pivot": 'sphere on flat R 50 in', "journal mass lbm": 200, "J": 58, "C6 radius % C_b": 44.2, "max unloaded fraction": 0.369},
+    {"Table-1 pivot": 'sphere on flat R 50 in', "journal mass lbm": 1000, "J": 63, "C6 radius % C_b": 45.8, "max unloaded fraction": 0.382},
+    {"Table-1 pivot": 'sphere on flat R 200 in', "journal mass lbm": 1, "J": 38.3, "C6 radius % C_b": 39.2, "max unloaded fraction": 0.307},
+    {"Table-1 pivot": 'sphere on flat R 200 in', "journal mass lbm": 50, "J": 38.6, "C6 radius % C_b": 39.3, "max unloaded fraction": 0.308},
+    {"Table-1 pivot": 'sphere on flat R 200 in', "journal mass lbm": 200, "J": 40.3, "C6 radius % C_b": 39.6, "max unloaded fraction": 0.314},
+    {"Table-1 pivot": 'sphere on flat R 200 in', "journal mass lbm": 1000, "J": 45.2, "C6 radius % C_b": 41.1, "max unloaded fraction": 0.331},
+    {"Table-1 pivot": 'sphere on flat R 500 in', "journal mass lbm": 1, "J": 29.8, "C6 radius % C_b": 37.2, "max unloaded fraction": 0.272},
+    {"Table-1 pivot": 'sphere on flat R 500 in', "journal mass lbm": 50, "J": 30.5, "C6 radius % C_b": 37.3, "max unloaded fraction": 0.275},
+    {"Table-1 pivot": 'sphere on flat R 500 in', "journal mass lbm": 200, "J": 31.8, "C6 radius % C_b": 37.6, "max unloaded fraction": 0.281},
+    {"Table-1 pivot": 'sphere on flat R 500 in', "journal mass lbm": 1000, "J": 37.6, "C6 radius % C_b": 38.8, "max unloaded fraction": 0.304},
+    {"Table-1 pivot": 'sphere on flat R 2000 in', "journal mass lbm": 1, "J": 20.7, "C6 radius % C_b": 35.3, "max unloaded fraction": 0.227},
+    {"Table-1 pivot": 'sphere on flat R 2000 in', "journal mass lbm": 50, "J": 21.3, "C6 radius % C_b": 35.3, "max unloaded fraction": 0.231},
+    {"Table-1 pivot": 'sphere on flat R 2000 in', "journal mass lbm": 200, "J": 22.6, "C6 radius % C_b": 35.6, "max unloaded fraction": 0.238},
+    {"Table-1 pivot": 'sphere on flat R 2000 in', "journal mass lbm": 1000, "J": 28.2, "C6 radius % C_b": 36.5, "max unloaded fraction": 0.265},
+    {"Table-1 pivot": 'rigid', "journal mass lbm": 1, "J": 0.272, "C6 radius % C_b": 32.4, "max unloaded fraction": 0.000},
+    {"Table-1 pivot": 'rigid', "journal mass lbm": 50, "J": 0.314, "C6 radius % C_b": 32.4, "max unloaded fraction": 0.011},
+    {"Table-1 pivot": 'rigid', "journal mass lbm": 200, "J": 0.396, "C6 radius % C_b": 32.5, "max unloaded fraction": 0.019},
+    {"Table-1 pivot": 'rigid', "journal mass lbm": 1000, "J": 0.481, "C6 radius % C_b": 32.9, "max unloaded fraction": 0.028},
+]
 
 # ---- writing the case files -------------------------------------------------------------------------
 CALIBRATED_WHY = ("paper_fit stage 1: fitted to the 1987 critical shifts and dynamic-load changes and "
