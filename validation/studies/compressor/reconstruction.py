@@ -24,10 +24,11 @@ Targets and tolerances
 * second-critical shift 27 %, tolerance 3 percentage points: the published value is rounded
   ("about 27 %") to the same precision as the first, and the design-space search
   (`compressor_fit.search`) shows 27 % is physically reachable, so the same reading tolerance is
-  meaningful (not a widened one). The search also shows what it costs: the second shift needs a
-  long coupling-end overhang (12 in to the coupling centre of mass with an outboard thrust collar)
-  and, through the statics, a 15 in impeller overhang; a compact coupling end (7.5 in, 25-40 lbm) gives
-  only 8-15 % (table rows of the full study).
+  meaningful (not a widened one). The design-space search shows what it costs: the second shift
+  needs a long coupling-end overhang (11-12 in to the coupling centre of mass) and, through the
+  statics, a long impeller overhang (the prior layout: 15 in; the calibrated layout of
+  `paper_fit` stage 1: 17.5 in, the top of its range, with the coupling at 11.24 in and 49.3 lbm);
+  a compact coupling end (7.5 in, 25-40 lbm) gives only 8-15 % (table rows of the full study).
 Reported, not judged: the third critical, the reduced rotor's statics, and the forward synchronous
 criticals with gyroscopics (`synchronous="forward"`; the impeller's I_p/I_d = 1.9 stiffens them), whose
 shifts are a few points smaller (about 17 % / 25 %) -- the 1987 "undamped criticals" are taken as the
