@@ -35,6 +35,16 @@ Q_ = ureg.Quantity
 # pint's "mil" is an angular mil; in bearing work a mil is a thousandth of an inch.
 _MIL = re.compile(r"\bmils?\b")
 
+# Exact unit definitions in SI, for code that needs a number rather than a parse (expected values in
+# tests, report scales). Each is the defining value, written out independently of pint.
+INCH = 0.0254                 # m, international inch (exact)
+MIL = 2.54e-5                 # m, a thousandth of an inch (exact)
+LB = 0.45359237               # kg, avoirdupois pound (exact)
+LBF = 4.4482216152605         # N, pound-force = 1 lb x 9.80665 m/s^2 (exact)
+RPM = math.pi / 30.0          # rad/s per revolution per minute
+DEG = math.pi / 180.0         # rad per degree
+REYN = LBF / INCH**2          # Pa s per reyn (lbf s / in^2)
+
 # Named dimensions accepted by `to_si`, with the SI unit each converts to.
 DIMENSIONS = {
     "length": "m",
