@@ -1,4 +1,4 @@
-"""Pivot force laws: Hertz sphere-on-flat / ball-in-socket, linear flexure, rigid (MODEL.md 1.3).
+"""Pivot force laws: Hertz sphere-on-flat / ball-in-socket, linear flexure, rigid.
 
 Approach and sign convention
 ----------------------------

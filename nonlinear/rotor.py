@@ -231,8 +231,8 @@ def point_mass(station: int, mass: float, name: str = "") -> Disk:
 #
 #     I_d theta_x'' + Omega I_p theta_y' = M_x,        I_d theta_y'' - Omega I_p theta_x' = M_y,
 #
-# i.e. the gyroscopic moments on the right-hand side are (-Omega I_p theta_y', +Omega I_p theta_x')
-# (MODEL.md section 1.4), and in  M q'' + Omega G q' + K q = F  the matrix G (per unit spin speed,
+# i.e. the gyroscopic moments on the right-hand side are (-Omega I_p theta_y', +Omega I_p theta_x'),
+# and in  M q'' + Omega G q' + K q = F  the matrix G (per unit spin speed,
 # Omega > 0 counter-clockwise about +z) is skew-symmetric with G[theta_x, theta_y] = +I_p. The
 # forward whirl branch (orbit in the sense of rotation) is stiffened by it.
 
@@ -444,8 +444,9 @@ def unbalance_force(unbalances, n_stations: int, speed: float, angle: float,
 
     (centrifugal plus the tangential reaction opposing the angular acceleration Omegadot; e.g.
     Lalanne & Ferraris, "Rotordynamics Prediction in Engineering", 2nd ed., Wiley 1998, sec. 2.4).
-    Note: the issue brief wrote +Omegadot; the sign here is the one that follows from F = -m a and is
-    checked against numerical differentiation of the mass position in the tests.
+    The sign of the Omegadot term follows from F = -m a: the mass at e (cos phi, sin phi) has the
+    tangential acceleration e Omegadot (-sin phi, cos phi), so the shaft feels -m e Omegadot along
+    it; checked against numerical differentiation of the mass position in the tests.
     `out` (n,) may be passed to avoid allocation; it is zeroed and filled.
     """
     f = np.zeros(4 * n_stations) if out is None else out

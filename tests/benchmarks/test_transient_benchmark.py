@@ -1,8 +1,14 @@
-"""Benchmarks of the bearing-only transient (run with `pytest tests/benchmarks --benchmark-only`).
+"""Benchmarks of the transient (run with `pytest tests/benchmarks --benchmark-only`).
 
 * one right-hand-side evaluation of the Table-1 system (4 pads x 40 cells), called from Python;
-* the Table-1 orbit under 2000 lbf, 50 revolutions (no early periodic stop): target <= 10 s wall;
-* cost per simulated revolution vs pad count (3, 4, 5, 6 pads) and cells per pad (20, 40, 80).
+* the Table-1 orbit under 2000 lbf, 50 revolutions (no early periodic stop): budget <= 10 s wall;
+* cost per simulated revolution vs pad count (3, 4, 5, 6 pads) and cells per pad (20, 40, 80);
+* one machine right-hand side (compressor, two 5-pad bearings), budget <= 15 us;
+* the compressor startup 500 -> 6930 rpm, budget <= 3 min wall.
+
+The budgets are the project's performance targets: they keep the validation studies that run
+many such transients (Table-1 orbits at three loads and halved steps, startups at four
+unbalances on three machines) within minutes to an hour on one core.
 """
 
 import math
@@ -13,10 +19,8 @@ import pytest
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.runs import run_orbit
 from tpjb.nonlinear.system import BearingSystem
+from tpjb.reference.units import INCH, LB, LBF, RPM
 from tpjb.validation.transient_setup import static_equilibrium, table1_system
-
-LBF = 4.4482216152605
-INCH = 0.0254
 
 
 def test_rhs_evaluation(benchmark):
@@ -37,7 +41,7 @@ def test_table1_orbit_50_revolutions(benchmark):
 
     r = benchmark.pedantic(go, rounds=1, iterations=1)
     benchmark.extra_info["steps_per_rev"] = r.metadata["solver"]["steps"] / 50
-    assert benchmark.stats.stats.max <= 10.0      # issue target: 50 revolutions in <= 10 s
+    assert benchmark.stats.stats.max <= 10.0      # budget (module docstring): 50 revolutions <= 10 s
 
 
 def _bearing(n_pads, cells):
@@ -66,15 +70,16 @@ def test_cost_per_revolution(benchmark, n_pads, cells):
 
 def test_machine_rhs_two_5pad_bearings(benchmark):
     """Compressor (original rotor, two 5-pad bearings x 40 cells, modes up to 3 x 6300 rpm, casing):
-    one RHS evaluation, issue target <= 15 us."""
+    one RHS evaluation, budget <= 15 us (module docstring)."""
     from tpjb.nonlinear.machine_system import MachineSystem
     from tpjb.nonlinear.rotor import Unbalance
     from tpjb.reference import cases
 
     mach = cases.load("compressor_original").machine
     w = 6300 * 2 * math.pi / 60
-    ms = MachineSystem(mach, w, cutoff=3.0 * w,        # the issue's benchmark cut-off, explicitly
-                       unbalances=(Unbalance(mach.stations["impeller"], 20 * 0.0254 * 0.028349523),))
+    # 3 x the speed (6-8 modes), stated explicitly: the timing is that of the bearing blocks
+    ms = MachineSystem(mach, w, cutoff=3.0 * w,
+                       unbalances=(Unbalance(mach.stations["impeller"], 20 * INCH * LB / 16),))
     y = np.zeros(ms.layout.size)
     dy = np.empty_like(y)
     ms.rhs_into(0.0, y, dy)
@@ -86,14 +91,15 @@ def test_machine_rhs_two_5pad_bearings(benchmark):
 def test_compressor_startup(benchmark):
     """Compressor (reduced rotor, alternate bearings), 20 oz in at the impeller, 500 -> 6930 rpm at
     300 rpm/s (21.4 s simulated; quasi-steady: the sweep rate alpha / omega_n^2 ~ 1e-4 at the
-    ~3500 rpm critical), from the static equilibrium at 500 rpm. Issue target: <= 3 min wall."""
+    ~3500 rpm critical), from the static equilibrium at 500 rpm. Budget (module docstring):
+    <= 3 min wall."""
     from tpjb.validation.transient_setup import machine_equilibrium, startup_run
 
-    rpm = math.pi / 30
+    rpm = RPM
     machine_equilibrium("compressor_alternate", 500 * rpm, top_speed=6930 * rpm)  # not timed
 
     def go():
-        return startup_run("compressor_alternate", 20 * 0.0254 * 0.028349523125, 500 * rpm,
+        return startup_run("compressor_alternate", 20 * INCH * LB / 16, 500 * rpm,
                            6930 * rpm, 300 * rpm)
 
     r = benchmark.pedantic(go, rounds=1, iterations=1)

@@ -7,8 +7,8 @@ import pytest
 
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.system import BearingSystem
+from tpjb.reference.units import INCH
 
-INCH = 0.0254
 C = 0.004 * INCH
 
 

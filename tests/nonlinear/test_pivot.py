@@ -13,10 +13,8 @@ from tpjb.nonlinear.pivot import (LAW_HERTZ, LAW_LINEAR, LAW_RIGID, approach_for
                                   hertz_coefficient, law_code, peak_contact_stress, pivot_force,
                                   pivot_force_and_stiffness, pivot_force_reference, pivot_law,
                                   pivot_potential)
+from tpjb.reference.units import INCH, LBF, MIL
 
-INCH = 0.0254
-MIL = 1e-3 * INCH
-LBF = 4.4482216152605
 STEEL = dict(modulus=2.07e11, housing_modulus=2.07e11, poisson=0.3, housing_poisson=0.3)
 # Roundoff-level relative tolerance: the quantities below are a handful of correctly rounded
 # float64 operations apart (eps = 2.2e-16), so 1e-13 is ~500 eps of headroom.
@@ -115,7 +113,7 @@ def test_textbook_stress_number():
     p_max = 3 * 1000 / (2 pi b^2) = 375 ksi (3 significant figures: tolerance 0.5 %)."""
     p = Pivot(radius=INCH, **STEEL)
     assert contact_radius(p, 1000 * LBF) / INCH == pytest.approx(0.0357, rel=5e-3)
-    assert peak_contact_stress(p, 1000 * LBF) / 6894.757 == pytest.approx(375e3, rel=5e-3)
+    assert peak_contact_stress(p, 1000 * LBF) / (LBF / INCH**2) == pytest.approx(375e3, rel=5e-3)
 
 
 def test_flexure_linear_in_tension_too():
