@@ -12,8 +12,11 @@
 | `supports`    | bearing housings (level 2) and casing (level 3), the bearing connection |
 | `system`      | state layout and compiled right-hand side of the bearing block and bearing-only system |
 | `machine_system` | compiled right-hand side of modal rotor + every bearing's pads + housings + casing |
-| `integrate`   | compiled time integration with error control |
-| `runs`        | constant-speed runs until periodic (and ramps), with records |
+| `machine_derivatives` | structured Jacobian df/dy and df/dt of the machine right-hand side |
+| `integrate`   | the Rosenbrock (ode23s) step loop, written once; problems plug in through five hooks |
+| `step_stats`  | per-step statistics (pivot loads, closures, rattle spikes, films, orbits) and records |
+| `problems`    | the bearing-only and machine systems as integrator problems (their hooks) |
+| `runs`        | the drivers (one base, two problems) and the runs: orbit until periodic, machine run |
 | `results`     | decimated records, per-revolution statistics, save/load (atomic, self-describing) |
 
 Nothing here imports `tpjb.linear`, `tpjb.reference` or `tpjb.validation`.

@@ -26,8 +26,9 @@ e32 = 6 + sqrt 2, W = I - h d J:
     k3 = W^-1 (F2 - e32 (k2 - F1) - 2 (k1 - F0) + h d T)
     err = h (k1 - 2 k2 + k3) / 6                                (local error estimate, O(h^3))
 
-Two right-hand-side evaluations, one Jacobian (`system.bearing_jacobian`: 9 evaluations using the
-pad/journal block structure) and one LU factorisation of W per step. Error norm
+Two right-hand-side evaluations, one Jacobian (bearing-only: `system.bearing_jacobian`, 9
+evaluations using the pad/journal block structure; machine: `machine_derivatives.machine_jacobian`,
+9 bearing-block evaluations per bearing) and one LU factorisation of W per step. Error norm
 max_i |err_i| / (rtol * max(s_i, |y_i|, |y_{n+1,i}|)) with s_i the characteristic magnitude of
 component i (clearance C_b for positions, C_b / (R + t) for tilts, times Omega for velocities);
 accept when <= 1; h_new = h min(5, max(0.2, 0.8 err^{-1/3})). A step that meets a film contact
@@ -36,43 +37,76 @@ below h_min the run stops as a film contact, naming the pad. The step is cut to 
 exactly on every output time (uniform recording) and on t_end. Halving the step at fixed error
 control corresponds to rtol / 8 (err ~ h^3); the step-convergence study checks this.
 
-Per accepted step the loop also updates per-revolution statistics from the state at the step end
-(pivot loads at every step, not only at recorded points): max/min pivot load, time with the pivot
-unloaded (f = 0 exactly: Hertz separation), number of closures (f = 0 -> f > 0), the rattle spike
-(the first local maximum of the pivot load after a closure, i.e. the impact peak, and its excess
-f - F_r over the film's radial load on the pad at that instant; `_pad_episode`), the minimum film
-thickness per pad, and the journal's largest radius and x/y extremes. Error control resolves the
-closures: the Hertz law's unbounded curvature at a = 0 forces small steps there, so the spike is
-taken from steps of the size the impact needs (the step-convergence study checks it).
+Problem interface (the method written once, the problem passed in)
+-----------------------------------------------------------------
+`rosenbrock(problem, y, t_end, control, scale, counters, linalg)` holds the step loop: stages,
+error control, step clipping to the output times, the contact retry with h/4, rejection, the
+bookkeeping of counters, and the calls of the recording hooks. Everything that depends on the
+system is the *problem*: a namedtuple whose class names the problem kind and whose fields carry
+its packed arrays. The loop reaches the problem only through five hooks,
+
+    problem_begin(problem, t, y, jac, f0, dfdt, counters) -> bool
+        J = df/dy into jac, F0 = f(t, y) into f0, T = df/dt into dfdt at a step start, adding its
+        evaluation counts to counters[C_JAC], counters[C_FEV]; False (a film contact or a
+        non-finite F0, located in counters[C_FAIL_PAD], counters[C_FAIL_HMIN]) stops the run;
+    problem_rhs(problem, t, y, dy) -> film status (1: contact, dy NaN);
+    problem_contact(problem, counters) -> bool: locate the contact a stage just met;
+    problem_step_stats(problem, t, h, y): per-step statistics after an accepted step ending at
+        (t, y) (the last stage evaluation was made there);
+    problem_record(problem, i, t, y) -> bool: record i at an output time (False: buffer full),
+
+and `register_problem(cls, ProblemHooks(...))` maps a namedtuple class to its five compiled
+hooks (`tpjb.nonlinear.problems` registers the bearing-only and machine problems). A problem class
+used with the cached `rosenbrock` must be importable by every process that loads the cache (a
+module-level class of tpjb); others use `rosenbrock_uncached`, the same loop compiled without the
+cache. Dispatch is by
+the type of `problem`, at compile time (numba overloads of the hook stubs): each kind gets its own
+compiled loop, with direct calls to its kernels. The compiled loop is cacheable (cache=True)
+because its cache key is the problem's namedtuple type, a module-level class. Passing the kernels
+themselves as first-class function arguments would not be: numba keys such a specialisation by
+the dispatcher objects, which are new in every process, so every new process recompiled the loop
+(measured with numba 0.68: a cache miss and a new cache file per run).
+
+Packing
+-------
+    control   float64[CTL_SIZE]: CTL_RTOL relative error target, CTL_H_MAX / CTL_H_MIN step bounds
+              [s], CTL_DT_OUT recording interval [s], CTL_T_ORIGIN [s] (output times are
+              t_origin + k dt_out, k = counters[C_TOUT], an integer index so they do not drift),
+              CTL_TINY [s] the coincidence tolerance of times (a time within tiny of an output
+              time or of t_end is on it)
+    scale     float64[n_y]: the characteristic magnitudes s_i of the error norm
+    counters  float64[N_COUNTERS] (C_*): time, step to try, counts, failure location, the next
+              output index and records filled; the loop's whole state between calls
+    linalg    (jac (n_y, n_y), wmat (n_y, n_y), piv int64[n_y], vec (N_VEC, n_y)): the Jacobian,
+              the iteration matrix and its LU, and the stage vectors (rows V_*)
 
 Compiled API: ``lu_factor(a, piv) -> int``, ``lu_solve(a, piv, b)`` (in place, partial pivoting,
-no allocation); ``ode23s_bearing(...)`` and ``ode23s_machine(...)`` (see their docstrings; the
-machine version uses `machine_system.machine_jacobian`, 9 bearing-block evaluations per bearing,
-and keeps statistics per shaft revolution). The two loops differ only in their f, J, T calls
-and statistics; the step numerics are shared helpers (`_clip_step`, `_build_w`, `_stage_k1`,
+no allocation), ``rosenbrock`` and its step helpers (`_clip_step`, `_build_w`, `_stage_k1`,
 `_stage_k2`, `_stage_k3`, `_error_norm`, `_next_step`, `_retry_step`). Python: ``Tolerance``,
-``state_scales(system)``.
+``state_scales(system)``, ``register_problem``, ``ProblemHooks``. The per-step statistics index
+names (P_*, J_*, MJ_*) live in `tpjb.nonlinear.step_stats` and are re-exported here.
 """
 
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+from numba.extending import overload
 
 from tpjb.nonlinear.errors import InputError
-from tpjb.nonlinear.film import OUT_FR, OUT_FX, OUT_FY, OUT_HMIN, OUT_STATUS
-from tpjb.nonlinear.machine_system import (machine_jacobian, machine_rhs,
-                                           machine_time_derivative, speed_at)
-from tpjb.nonlinear.system import (JOURNAL, bearing_jacobian, bearing_rhs,
-                                   bearing_time_derivative)
+from tpjb.nonlinear.step_stats import (  # noqa: F401  (index names, importable from here too)
+    J_RMAX, J_XMAX, J_XMIN, J_YMAX, J_YMIN, MJ_FXMAX, MJ_FXMIN, MJ_FYMAX, MJ_FYMIN, MJ_RMAX,
+    MJ_XMAX, MJ_XMIN, MJ_YMAX, MJ_YMIN, N_J, N_MJ, N_PAD_STATS, P_HMIN, P_IMPACTS, P_MAX, P_MIN,
+    P_SPIKE, P_SPIKE_EXCESS, P_UNLOADED, pad_episode as _pad_episode)
 
 _D = 1.0 / (2.0 + math.sqrt(2.0))
 _E32 = 6.0 + math.sqrt(2.0)
 
-# ode23s_bearing return codes
+# rosenbrock return codes
 RUN_DONE, RUN_CONTACT, RUN_STEP_UNDERFLOW, RUN_BUFFER_FULL, RUN_SINGULAR = range(5)
 RUN_MESSAGES = {RUN_DONE: "reached the end time", RUN_CONTACT: "film thickness <= 0 or NaN state",
                 RUN_STEP_UNDERFLOW: "step size fell below h_min",
@@ -80,11 +114,12 @@ RUN_MESSAGES = {RUN_DONE: "reached the end time", RUN_CONTACT: "film thickness <
 # counters (float64 array) entries
 C_T, C_H, C_STEPS, C_REJECT, C_FEV, C_JAC, C_NREC, C_FAIL_PAD, C_FAIL_HMIN, C_TOUT = range(10)
 N_COUNTERS = 10
-# per-revolution journal statistics columns
-J_RMAX, J_XMIN, J_XMAX, J_YMIN, J_YMAX = range(5)
-# per-revolution pad statistics (3-D array [stat, rev, pad])
-P_MAX, P_MIN, P_UNLOADED, P_IMPACTS, P_SPIKE, P_HMIN, P_SPIKE_EXCESS = range(7)
-N_PAD_STATS = 7
+# control (float64 array) entries
+CTL_RTOL, CTL_H_MAX, CTL_H_MIN, CTL_DT_OUT, CTL_T_ORIGIN, CTL_TINY = range(6)
+CTL_SIZE = 6
+# rows of the stage vectors vec (N_VEC, n_y)
+V_F0, V_F1, V_F2, V_K1, V_K2, V_K3, V_YN, V_YS, V_T = range(9)
+N_VEC = 9
 
 
 @njit(cache=True)
@@ -139,111 +174,95 @@ def lu_solve(a, piv, b):
         b[i] = s / a[i, i]
 
 
-@njit(cache=True)
-def _step_stats(t, h, y, rev_t0, rev_T, jst, pst, in_episode, episode_max, pivot_f, out2):
-    """Update the per-revolution statistics with the state at the end of an accepted step."""
-    n_rev = jst.shape[0]
-    rev = int(math.floor((t - rev_t0) / rev_T * (1.0 + 1e-12)))
-    if rev < 0 or rev >= n_rev:
-        return
-    x = y[0]
-    yy = y[1]
-    r = math.sqrt(x * x + yy * yy)
-    if r > jst[rev, J_RMAX]:
-        jst[rev, J_RMAX] = r
-    if x < jst[rev, J_XMIN]:
-        jst[rev, J_XMIN] = x
-    if x > jst[rev, J_XMAX]:
-        jst[rev, J_XMAX] = x
-    if yy < jst[rev, J_YMIN]:
-        jst[rev, J_YMIN] = yy
-    if yy > jst[rev, J_YMAX]:
-        jst[rev, J_YMAX] = yy
-    for k in range(pivot_f.shape[0]):
-        f = pivot_f[k]
-        if f > pst[P_MAX, rev, k]:
-            pst[P_MAX, rev, k] = f
-        if f < pst[P_MIN, rev, k]:
-            pst[P_MIN, rev, k] = f
-        hm = out2[k, OUT_HMIN]
-        if hm < pst[P_HMIN, rev, k]:
-            pst[P_HMIN, rev, k] = hm
-        _pad_episode(f, out2[k, OUT_FR], h, rev, k, pst, in_episode, episode_max)
+# ------------------------------------------------------------------------------------------------
+# the problem interface: hook stubs, dispatched at compile time on the problem's namedtuple class
+# ------------------------------------------------------------------------------------------------
+ProblemHooks = namedtuple("ProblemHooks", "begin rhs contact step_stats record")
+ProblemHooks.__doc__ = ("The five compiled hooks of a problem kind (module docstring), each "
+                        "taking the problem first: begin(problem, t, y, jac, f0, dfdt, counters), "
+                        "rhs(problem, t, y, dy), contact(problem, counters), "
+                        "step_stats(problem, t, h, y), record(problem, i, t, y).")
+_PROBLEMS: dict = {}
 
 
-@njit(cache=True)
-def _pad_episode(f, fr, h, rev, kk, pst, in_episode, episode_max):
-    """Contact-episode bookkeeping of pad column kk at an accepted step (pivot load f [N], film
-    radial force on the pad fr [N], step h [s], revolution rev).
-
-    in_episode[kk]: 0 pivot unloaded; 1 closed (a closure f = 0 -> f > 0 was seen) and the load
-    still rising; 2 loaded but not tracking (loaded at the start, or this episode's spike found).
-    episode_max (2, n): the previous step's f and fr while in state 1.
-    Rattle spike = the first local maximum of f after a closure, at the integrator's accepted
-    steps: the previous step's load when f first falls (or the pivot unloads again). Its excess
-    over the quasi-static load is f - F_r at that instant: with a massless pad the pivot would
-    carry exactly the film's radial load F_r, so f - F_r = -M_pad (xi'' + X_H'' + g_p sin phi_k)
-    is the pad's inertial (impact) part of the pivot load. pst[P_SPIKE] / pst[P_SPIKE_EXCESS]
-    keep the largest spike of the revolution and that spike's excess.
-    """
-    state = in_episode[kk]
-    if f > 0.0:
-        if state == 0:
-            in_episode[kk] = 1
-            pst[P_IMPACTS, rev, kk] += 1.0
-            episode_max[0, kk] = f
-            episode_max[1, kk] = fr
-        elif state == 1:
-            if f < episode_max[0, kk]:
-                _spike(rev, kk, pst, episode_max)
-                in_episode[kk] = 2
-            else:
-                episode_max[0, kk] = f
-                episode_max[1, kk] = fr
-    else:
-        pst[P_UNLOADED, rev, kk] += h
-        if state == 1:
-            _spike(rev, kk, pst, episode_max)
-        in_episode[kk] = 0
+def register_problem(cls, hooks: ProblemHooks) -> None:
+    """Make `rosenbrock` integrate problems of the namedtuple class cls with these hooks."""
+    if not (isinstance(cls, type) and issubclass(cls, tuple) and hasattr(cls, "_fields")):
+        raise InputError("cls", cls, "a namedtuple class (the problem kind)")
+    if not isinstance(hooks, ProblemHooks):
+        raise InputError("hooks", hooks, "an integrate.ProblemHooks of five compiled functions")
+    _PROBLEMS[cls] = hooks
 
 
-@njit(cache=True)
-def _spike(rev, kk, pst, episode_max):
-    """Record the spike held in episode_max[:, kk] when it is the revolution's largest."""
-    if episode_max[0, kk] > pst[P_SPIKE, rev, kk]:
-        pst[P_SPIKE, rev, kk] = episode_max[0, kk]
-        pst[P_SPIKE_EXCESS, rev, kk] = episode_max[0, kk] - episode_max[1, kk]
+def _hook(problem, name):
+    """The registered hook `name` for the numba type of `problem`, or None."""
+    hooks = _PROBLEMS.get(getattr(problem, "instance_class", None))
+    return None if hooks is None else getattr(hooks, name)
 
 
-@njit(cache=True)
-def _contact_pad(out2, counters):
-    """Note the first pad whose film thickness went <= 0 (counters C_FAIL_PAD, C_FAIL_HMIN)."""
-    for k in range(out2.shape[0]):
-        if out2[k, OUT_STATUS] == 1.0:
-            counters[C_FAIL_PAD] = k
-            counters[C_FAIL_HMIN] = out2[k, OUT_HMIN]
-            return True
-    return False
+def problem_begin(problem, t, y, jac, f0, dfdt, counters):
+    """Hook stub (compiled code only): J, F0, T at a step start (module docstring)."""
+    raise NotImplementedError("problem hooks are called from compiled code")
 
 
-@njit(cache=True)
-def _record(i, t, y, rec_t, rec_y, rec_piv, rec_hmin, rec_ff, pivot_f, out2):
-    rec_t[i] = t
-    for j in range(y.shape[0]):
-        rec_y[i, j] = y[j]
-    fx = 0.0
-    fy = 0.0
-    for k in range(pivot_f.shape[0]):
-        rec_piv[i, k] = pivot_f[k]
-        rec_hmin[i, k] = out2[k, OUT_HMIN]
-        fx += out2[k, OUT_FX]
-        fy += out2[k, OUT_FY]
-    rec_ff[i, 0] = fx
-    rec_ff[i, 1] = fy
+def problem_rhs(problem, t, y, dy):
+    """Hook stub (compiled code only): dy = f(t, y), returns the film status."""
+    raise NotImplementedError("problem hooks are called from compiled code")
+
+
+def problem_contact(problem, counters):
+    """Hook stub (compiled code only): locate a contact met in a stage."""
+    raise NotImplementedError("problem hooks are called from compiled code")
+
+
+def problem_step_stats(problem, t, h, y):
+    """Hook stub (compiled code only): statistics after an accepted step."""
+    raise NotImplementedError("problem hooks are called from compiled code")
+
+
+def problem_record(problem, i, t, y):
+    """Hook stub (compiled code only): record i at an output time; False when full."""
+    raise NotImplementedError("problem hooks are called from compiled code")
+
+
+@overload(problem_begin)
+def _ol_begin(problem, t, y, jac, f0, dfdt, counters):
+    fn = _hook(problem, "begin")
+    if fn is not None:
+        return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0, dfdt,
+                                                                 counters)
+
+
+@overload(problem_rhs)
+def _ol_rhs(problem, t, y, dy):
+    fn = _hook(problem, "rhs")
+    if fn is not None:
+        return lambda problem, t, y, dy: fn(problem, t, y, dy)
+
+
+@overload(problem_contact)
+def _ol_contact(problem, counters):
+    fn = _hook(problem, "contact")
+    if fn is not None:
+        return lambda problem, counters: fn(problem, counters)
+
+
+@overload(problem_step_stats)
+def _ol_step_stats(problem, t, h, y):
+    fn = _hook(problem, "step_stats")
+    if fn is not None:
+        return lambda problem, t, h, y: fn(problem, t, h, y)
+
+
+@overload(problem_record)
+def _ol_record(problem, i, t, y):
+    fn = _hook(problem, "record")
+    if fn is not None:
+        return lambda problem, i, t, y: fn(problem, i, t, y)
 
 
 # ------------------------------------------------------------------------------------------------
-# one Rosenbrock step, shared by `ode23s_bearing` and `ode23s_machine` (only their f, J, T differ)
+# one Rosenbrock step: the helpers of the loop
 # ------------------------------------------------------------------------------------------------
 @njit(cache=True)
 def _clip_step(t, hp, h_max, t_out, t_end, tiny):
@@ -346,13 +365,6 @@ def _load_state(counters, t_origin, dt_out):
 
 
 @njit(cache=True)
-def _stage_vectors(vec):
-    """Views of the scratch rows vec (12, n_y) the step uses: F0, F1, F2, k1, k2, k3, yn, ys, T
-    (rows 0-7 and 10; rows 8, 9 are the Jacobian's scratch)."""
-    return vec[0], vec[1], vec[2], vec[3], vec[4], vec[5], vec[6], vec[7], vec[10]
-
-
-@njit(cache=True)
 def _store_state(counters, t, hp, k_out, nrec):
     """Write the loop state back to counters (C_T, C_H, C_TOUT, C_NREC) on return."""
     counters[C_T] = t
@@ -361,55 +373,37 @@ def _store_state(counters, t, hp, k_out, nrec):
     counters[C_NREC] = nrec
 
 
+# ------------------------------------------------------------------------------------------------
+# the step loop, written once
+# ------------------------------------------------------------------------------------------------
 @njit(cache=True)
-def ode23s_bearing(y, t_end, rtol, scale, h_max, h_min, dt_out, rec_t, rec_y, rec_piv, rec_hmin,
-                   rec_ff, rev_t0, rev_T, jst, pst, in_episode, episode_max, counters, jac, wmat,
-                   piv, vec, pscr, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, work, out2,
-                   pivot_f, force):
-    """Integrate the bearing-only system from (counters[C_T], y) to t_end; y is updated in place.
+def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
+    """Integrate `problem` from (counters[C_T], y) to t_end [s]; y is updated in place.
 
-    rtol: relative error target; scale float64[n_y]: characteristic magnitudes s_i; h_max, h_min
-    [s]: step bounds; dt_out [s]: recording interval, the next output time is
-    rev_t0 + counters[C_TOUT] dt_out (an integer index, so output times do not drift)
-    (recorded when reached; a record at the start time is the caller's job); rec_t (n_rec,),
-    rec_y (n_rec, n_y), rec_piv / rec_hmin (n_rec, n_pads) [N, m], rec_ff (n_rec, 2) film force
-    on the journal [N]: record buffers, filled from counters[C_NREC] on; rev_t0 [s], rev_T [s]:
-    revolution origin and period of the statistics, jst (n_rev, 5) journal and pst
-    (N_PAD_STATS, n_rev, n_pads) pad statistics (initialised by the caller: max -> -inf,
-    min -> +inf, counts -> 0); in_episode int64[n_pads], episode_max float64[2, n_pads]: contact
-    episode state (`_pad_episode`) carried between calls; counters float64[N_COUNTERS] (C_* entries, C_H holds the
-    step to try and is updated); jac, wmat (n_y, n_y), piv int64[n_y], vec (12, n_y), pscr
-    (3, n_pads): scratch; the remaining arguments as `system.bearing_rhs`.
-    Returns a RUN_* code; on RUN_CONTACT, counters[C_FAIL_PAD] is the pad (-1: NaN elsewhere)
-    and counters[C_FAIL_HMIN] its film thickness, y and counters[C_T] the last accepted state.
+    control (CTL_*), scale, counters (C_*, C_H holds the step to try and is updated), linalg =
+    (jac, wmat, piv, vec) as in the module docstring; the problem's hooks evaluate, record and
+    keep its statistics (a record at the start time is the caller's job). Returns a RUN_* code;
+    on RUN_CONTACT, counters[C_FAIL_PAD] / counters[C_FAIL_HMIN] locate the contact as the
+    problem's hooks report it, y and counters[C_T] are the last accepted state.
     """
-    ny = y.shape[0]
-    t, hp, k_out, t_out, nrec = _load_state(counters, rev_t0, dt_out)
-    F0, F1, F2, k1, k2, k3, yn, ys, T = _stage_vectors(vec)
-    ytmp = vec[8]
-    ftmp = vec[9]
+    rtol = control[CTL_RTOL]
+    h_max = control[CTL_H_MAX]
+    h_min = control[CTL_H_MIN]
+    dt_out = control[CTL_DT_OUT]
+    t_origin = control[CTL_T_ORIGIN]
+    tiny = control[CTL_TINY]
+    jac, wmat, piv, vec = linalg
+    t, hp, k_out, t_out, nrec = _load_state(counters, t_origin, dt_out)
+    F0, F1, F2 = vec[V_F0], vec[V_F1], vec[V_F2]
+    k1, k2, k3 = vec[V_K1], vec[V_K2], vec[V_K3]
+    yn, ys, T = vec[V_YN], vec[V_YS], vec[V_T]
     code = RUN_DONE
     contact = False
-    tiny = 1e-12 * rev_T
     while t < t_end - tiny:
-        # Jacobian and F0 = f(t, y) at the step start
-        st = bearing_jacobian(t, y, jac, ytmp, F0, ftmp, pscr, sp, bp, bi, stations3, cosphi,
-                              sinphi, p2, active2, work, out2, pivot_f, force)
-        counters[C_JAC] += 1.0
-        counters[C_FEV] += 9.0
-        bad = False
-        for i in range(ny):
-            if not math.isfinite(F0[i]):
-                bad = True
-        if bad:
+        # Jacobian, F0 = f(t, y) and T = df/dt at the step start
+        if not problem_begin(problem, t, y, jac, F0, T, counters):
             code = RUN_CONTACT
-            counters[C_FAIL_PAD] = -1.0
-            for k in range(pivot_f.shape[0]):
-                if out2[k, OUT_STATUS] == 1.0:
-                    counters[C_FAIL_PAD] = k
-                    counters[C_FAIL_HMIN] = out2[k, OUT_HMIN]
             break
-        bearing_time_derivative(t, y, sp, bp, T)
         accepted = False
         while not accepted:
             # hp: the step error control proposes; h: the step taken (cut to outputs and t_end)
@@ -423,22 +417,20 @@ def ode23s_bearing(y, t_end, rtol, scale, h_max, h_min, dt_out, rec_t, rec_y, re
                 code = RUN_SINGULAR
                 break
             _stage_k1(wmat, piv, y, F0, T, h, k1, ys)
-            s1 = bearing_rhs(t + 0.5 * h, ys, F1, sp, bp, bi, stations3, cosphi, sinphi, p2,
-                             active2, work, out2, pivot_f, force)
+            s1 = problem_rhs(problem, t + 0.5 * h, ys, F1)
             counters[C_FEV] += 1.0
             if s1 == 1:
                 hp = 0.25 * h
                 counters[C_REJECT] += 1.0
-                contact = _contact_pad(out2, counters)
+                contact = problem_contact(problem, counters)
                 continue
             _stage_k2(wmat, piv, y, F1, k1, h, k2, yn)
-            s2 = bearing_rhs(t + h, yn, F2, sp, bp, bi, stations3, cosphi, sinphi, p2, active2,
-                             work, out2, pivot_f, force)
+            s2 = problem_rhs(problem, t + h, yn, F2)
             counters[C_FEV] += 1.0
             if s2 == 1:
                 hp = 0.25 * h
                 counters[C_REJECT] += 1.0
-                contact = _contact_pad(out2, counters)
+                contact = problem_contact(problem, counters)
                 continue
             _stage_k3(wmat, piv, F0, F1, F2, k1, k2, T, h, k3)
             err = _error_norm(k1, k2, k3, y, yn, scale, rtol, h)
@@ -448,17 +440,15 @@ def ode23s_bearing(y, t_end, rtol, scale, h_max, h_min, dt_out, rec_t, rec_y, re
                 t = t + h
                 y[:] = yn
                 counters[C_STEPS] += 1.0
-                # out2 / pivot_f hold the evaluation at (t, y): statistics and records
-                _step_stats(t, h, y, rev_t0, rev_T, jst, pst, in_episode, episode_max, pivot_f,
-                            out2)
+                # the last evaluation was at (t, y): statistics and records from it
+                problem_step_stats(problem, t, h, y)
                 if abs(t - t_out) <= tiny:
-                    if nrec >= rec_t.shape[0]:
+                    if not problem_record(problem, nrec, t, y):
                         code = RUN_BUFFER_FULL
                         break
-                    _record(nrec, t, y, rec_t, rec_y, rec_piv, rec_hmin, rec_ff, pivot_f, out2)
                     nrec += 1
                     k_out += 1.0
-                    t_out = rev_t0 + k_out * dt_out
+                    t_out = t_origin + k_out * dt_out
                 hp = _next_step(h, hp, err, clipped)
             else:
                 counters[C_REJECT] += 1.0
@@ -469,12 +459,19 @@ def ode23s_bearing(y, t_end, rtol, scale, h_max, h_min, dt_out, rec_t, rec_y, re
     return code
 
 
+# The same loop without the on-disk cache, for problem kinds defined outside tpjb (tests,
+# experiments): numba keeps every cached specialisation of `rosenbrock` in one index file that a
+# process unpickles whole, so a problem class another process cannot import (a test module) would
+# make loading the cache fail there for every problem kind.
+rosenbrock_uncached = njit(rosenbrock.py_func)
+
+
 # ------------------------------------------------------------------------------------------------
 # Python helpers
 # ------------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class Tolerance:
-    """Error control of `ode23s_bearing`.
+    """Error control of `rosenbrock`.
 
     rtol: relative local-error target per step (of max(s_i, |y_i|)); h_max_fraction: largest step
     as a fraction of the revolution period; h_min [s]: smallest step before the run is declared
@@ -503,191 +500,6 @@ class Tolerance:
 
 
 def state_scales(system) -> np.ndarray:
-    """Characteristic magnitudes s_i (n_y,) of the bearing-only state: C_b [m] for x, y, xi;
-    C_b / (R + t) [rad] for tilts; those times Omega for the velocities."""
-    c = system.block.clearance
-    arm = system.block.film.arm
-    w = system.speed
-    s = np.empty(system.layout.size)
-    s[:JOURNAL] = [c, c, c * w, c * w]
-    pads = s[JOURNAL:].reshape(-1, 4)
-    pads[:] = [c, c / arm, c * w, c / arm * w]
-    return s
-
-
-# ------------------------------------------------------------------------------------------------
-# machine system (rotor + supports + bearings): same method, structured Jacobian
-# ------------------------------------------------------------------------------------------------
-# per-revolution statistics of each bearing's journal and film force (array [rev, bearing, col])
-MJ_RMAX, MJ_XMIN, MJ_XMAX, MJ_YMIN, MJ_YMAX, MJ_FXMIN, MJ_FXMAX, MJ_FYMIN, MJ_FYMAX = range(9)
-N_MJ = 9
-
-
-@njit(cache=True)
-def _machine_stats(t, h, y, mp, phij, hmat, pad_off, forces, pivot_fs, out2s, rev_speed, rev_time,
-                   mjst, pst, in_episode, episode_max):
-    """Per-revolution statistics (revolution = floor(shaft angle / 2 pi)) at an accepted step."""
-    w, wdot, angle = speed_at(t, mp)
-    rev = int(math.floor(angle / (2.0 * math.pi) * (1.0 + 1e-12)))
-    if rev < 0 or rev >= mjst.shape[0]:
-        return
-    if rev_time[rev] < 0.0:
-        rev_time[rev] = t
-        rev_speed[rev] = w
-    m = phij.shape[2]
-    ns = hmat.shape[2]
-    kk = 0
-    for b in range(phij.shape[0]):
-        x = 0.0
-        yy = 0.0
-        for i in range(m):
-            x += phij[b, 0, i] * y[i]
-            yy += phij[b, 1, i] * y[i]
-        for j in range(ns):
-            x -= hmat[b, 0, j] * y[2 * m + j]
-            yy -= hmat[b, 1, j] * y[2 * m + j]
-        r = math.sqrt(x * x + yy * yy)
-        st = mjst[rev, b]
-        if r > st[MJ_RMAX]:
-            st[MJ_RMAX] = r
-        st[MJ_XMIN] = min(st[MJ_XMIN], x)
-        st[MJ_XMAX] = max(st[MJ_XMAX], x)
-        st[MJ_YMIN] = min(st[MJ_YMIN], yy)
-        st[MJ_YMAX] = max(st[MJ_YMAX], yy)
-        fb = forces[b]
-        st[MJ_FXMIN] = min(st[MJ_FXMIN], fb[0])
-        st[MJ_FXMAX] = max(st[MJ_FXMAX], fb[0])
-        st[MJ_FYMIN] = min(st[MJ_FYMIN], fb[1])
-        st[MJ_FYMAX] = max(st[MJ_FYMAX], fb[1])
-        pf = pivot_fs[b]
-        o2 = out2s[b]
-        for k in range(pf.shape[0]):
-            f = pf[k]
-            if f > pst[P_MAX, rev, kk]:
-                pst[P_MAX, rev, kk] = f
-            if f < pst[P_MIN, rev, kk]:
-                pst[P_MIN, rev, kk] = f
-            if o2[k, OUT_HMIN] < pst[P_HMIN, rev, kk]:
-                pst[P_HMIN, rev, kk] = o2[k, OUT_HMIN]
-            _pad_episode(f, o2[k, OUT_FR], h, rev, kk, pst, in_episode, episode_max)
-            kk += 1
-
-
-@njit(cache=True)
-def _machine_record(i, t, y, mp, rec_t, rec_w, rec_y, rec_piv, rec_hmin, rec_ff, forces, pivot_fs,
-                    out2s):
-    w, wdot, angle = speed_at(t, mp)
-    rec_t[i] = t
-    rec_w[i] = w
-    for j in range(y.shape[0]):
-        rec_y[i, j] = y[j]
-    kk = 0
-    for b in range(len(forces)):
-        rec_ff[i, 2 * b] = forces[b][0]
-        rec_ff[i, 2 * b + 1] = forces[b][1]
-        for k in range(pivot_fs[b].shape[0]):
-            rec_piv[i, kk] = pivot_fs[b][k]
-            rec_hmin[i, kk] = out2s[b][k, OUT_HMIN]
-            kk += 1
-
-
-@njit(cache=True)
-def _machine_contact(out2s, counters):
-    """Note the first bearing/pad in film contact: counters[C_FAIL_PAD] = 1000 b + k."""
-    for b in range(len(out2s)):
-        if _contact_pad(out2s[b], counters):
-            counters[C_FAIL_PAD] += 1000.0 * b
-            return True
-    counters[C_FAIL_PAD] = -1.0
-    return True
-
-
-@njit(cache=True)
-def ode23s_machine(y, t_end, rtol, scale, h_max, h_min, dt_out, t_origin, rec_t, rec_w, rec_y,
-                   rec_piv, rec_hmin, rec_ff, rev_speed, rev_time, mjst, pst, in_episode,
-                   episode_max, counters, jac, wmat, piv, vec,
-                   mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat, minv_s, c_s, k_s,
-                   pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives, works, out2s,
-                   pivot_fs, forces, fm, fs, journal, jscr, gscr, dps, tmpq):
-    """`ode23s_bearing` for the machine system (`machine_system.machine_rhs` and
-    `machine_system.machine_jacobian`); outputs at t_origin + k dt_out (k = counters[C_TOUT]);
-    statistics per shaft revolution: rev_speed, rev_time (n_rev,) (initialise rev_time to -1),
-    mjst (n_rev, n_b, N_MJ), pst (N_PAD_STATS, n_rev, n_pads_total); rec_w (n_rec,) speed,
-    rec_ff (n_rec, 2 n_b) film force on each journal. Returns a RUN_* code."""
-    m = omega.shape[0]
-    t, hp, k_out, t_out, nrec = _load_state(counters, t_origin, dt_out)
-    F0, F1, F2, k1, k2, k3, yn, ys, T = _stage_vectors(vec)
-    code = RUN_DONE
-    contact = False
-    tiny = 1e-13 * max(t_end, 1e-3)
-    while t < t_end - tiny:
-        st = machine_jacobian(t, y, jac, mp, omega, two_zeta_omega, gyro, phij, hmat, minv_s, c_s,
-                              k_s, pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives,
-                              works, out2s, pivot_fs, forces, jscr, gscr, dps, tmpq)
-        counters[C_JAC] += 1.0
-        s0 = machine_rhs(t, y, F0, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat, minv_s,
-                         c_s, k_s, pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives,
-                         works, out2s, pivot_fs, forces, fm, fs, journal)
-        counters[C_FEV] += 1.0
-        if s0 == 1:
-            _machine_contact(out2s, counters)
-            code = RUN_CONTACT
-            break
-        machine_time_derivative(t, y, mp, unb, m, T)
-        accepted = False
-        while not accepted:
-            hp, h, clipped = _clip_step(t, hp, h_max, t_out, t_end, tiny)
-            if hp < h_min:
-                code = RUN_CONTACT if contact else RUN_STEP_UNDERFLOW
-                break
-            _build_w(wmat, jac, h)
-            if lu_factor(wmat, piv) != 0:
-                code = RUN_SINGULAR
-                break
-            _stage_k1(wmat, piv, y, F0, T, h, k1, ys)
-            s1 = machine_rhs(t + 0.5 * h, ys, F1, mp, omega, two_zeta_omega, gyro, grav, unb, phij,
-                             hmat, minv_s, c_s, k_s, pad_off, bps, bis, stations, cosphis, sinphis,
-                             p2s, actives, works, out2s, pivot_fs, forces, fm, fs, journal)
-            counters[C_FEV] += 1.0
-            if s1 == 1:
-                hp = 0.25 * h
-                counters[C_REJECT] += 1.0
-                contact = _machine_contact(out2s, counters)
-                continue
-            _stage_k2(wmat, piv, y, F1, k1, h, k2, yn)
-            s2 = machine_rhs(t + h, yn, F2, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat,
-                             minv_s, c_s, k_s, pad_off, bps, bis, stations, cosphis, sinphis, p2s,
-                             actives, works, out2s, pivot_fs, forces, fm, fs, journal)
-            counters[C_FEV] += 1.0
-            if s2 == 1:
-                hp = 0.25 * h
-                counters[C_REJECT] += 1.0
-                contact = _machine_contact(out2s, counters)
-                continue
-            _stage_k3(wmat, piv, F0, F1, F2, k1, k2, T, h, k3)
-            err = _error_norm(k1, k2, k3, y, yn, scale, rtol, h)
-            if err <= 1.0:
-                accepted = True
-                contact = False
-                t = t + h
-                y[:] = yn
-                counters[C_STEPS] += 1.0
-                _machine_stats(t, h, y, mp, phij, hmat, pad_off, forces, pivot_fs, out2s,
-                               rev_speed, rev_time, mjst, pst, in_episode, episode_max)
-                if abs(t - t_out) <= tiny:
-                    if nrec >= rec_t.shape[0]:
-                        code = RUN_BUFFER_FULL
-                        break
-                    _machine_record(nrec, t, y, mp, rec_t, rec_w, rec_y, rec_piv, rec_hmin, rec_ff,
-                                    forces, pivot_fs, out2s)
-                    nrec += 1
-                    k_out += 1.0
-                    t_out = t_origin + k_out * dt_out
-                hp = _next_step(h, hp, err, clipped)
-            else:
-                counters[C_REJECT] += 1.0
-                hp = _retry_step(h, err)
-        if code != RUN_DONE:
-            break
-    _store_state(counters, t, hp, k_out, nrec)
-    return code
+    """Characteristic magnitudes s_i (n_y,) of the state of a system (`system.BearingSystem` or
+    `machine_system.MachineSystem`): its own `state_scales()` (clearance-based)."""
+    return system.state_scales()

@@ -1,5 +1,10 @@
 """Machine system: modal rotor + gyroscopics + gravity + unbalance + every bearing's pads + housings
-+ casing, one state vector and one compiled right-hand side (MODEL.md 1.4-1.5).
++ casing, one state vector and one compiled right-hand side.
+
+All journal, pad, housing and modal states are integrated together, and every bearing's films are
+solved at every evaluation from the instantaneous positions and velocities: the pads' film and
+pivot forces load the journals and the housings, the housings ride on the casing, the casing on
+its ground ties.
 
 Equations (SI; frames of `tpjb.nonlinear.rotor` and `tpjb.nonlinear.supports`)
 -------------------------------------------------------------------------------
@@ -45,25 +50,26 @@ State vector (float64[n_y]), layout `MachineLayout`:
 
     y = [ eta (m) | eta' (m) | q_s (n_s) | q_s' (n_s) | pads of bearing 0 (n_0, 4) | bearing 1 ... ]
 
-Jacobian (``machine_jacobian``).  Write the bearing block of bearing b as outputs
-g_b = (F_b, h_b, direct pad derivatives d_b) of its inputs (r_b, pads_b), r_b = P_b y (journal
-relative position and velocity, linear in y) and pads_b = S_b y (a selection). With the linear
-parts L_eta (modal stiffness, damping, gyroscopic at the current Omega) and L_s (-K_s, -C_s):
+Derivatives: the structured Jacobian df/dy and df/dt are in `tpjb.nonlinear.machine_derivatives`.
 
-    J[eta', :]   = I on eta'              J[q', :] = I on q'
-    J[etad', :]  = L_eta + sum_b Phi_b^T dF_b/d(r, pads) (P_b; S_b)
-    J[qd', :]    = M_s^-1 ( L_s + sum_b H_b^T dh_b/d(r, pads) (P_b; S_b) )
-    J[pads_b', :] = dd_b/d(r, pads) (P_b; S_b) - A_b J[qd', :],   A_b: the housing-acceleration
-                   term of the pad rows (xi rows: (cos phi_k, sin phi_k) . H_b).
+Kernels (numba, cache=True): ``speed_at``, ``add_unbalance_modal``, ``journal_state``,
+``machine_rhs``. Their arguments (and those of `machine_derivatives`) are packed per block in plain tuples (numba-cacheable, cheap to pass from Python), unpacked by
+position at the top of each kernel (`MachineSystem.kernel_args` builds them):
 
-The local derivatives d g_b / d(r_b, pads_b) are forward differences of the bearing block alone
-(`bearing_local_jacobian`: 1 base + 4 journal + 4 shared pad-column evaluations, the pads of one
-bearing perturbed together and separated through the per-pad film outputs), so a Jacobian costs
-9 bearing-block evaluations per bearing, not one full right-hand side per state.
+    rotor    = (mp float64[MP_SIZE] (MP_*), omega (m,) [rad/s], two_zeta_omega (m,) [rad/s],
+                gyro (m, m) G_m, grav (m,) Phi^T f_g [N], unb (n_u, 2 + 2m) (columns UNB_*),
+                phij (n_b, 2, m) journal rows of Phi (rows x, y))
+    supports = (hmat (n_b, 2, n_s), minv_s, c_s, k_s (n_s, n_s))
+    pad_off  = int64[n_b], first pad-state index of each bearing
+    blocks   = one `system.BearingBlock.kernel_args` tuple per bearing (bp, bi, stations3, cosphi,
+               sinphi; positions BLK_*)
+    works    = one `system.BearingBlock.kernel_work` tuple per bearing (film work arrays, pivot
+               loads, block force; positions W_*)
+    scratch  = machine_rhs: (fm (m,), fs (n_s,), journal (4,));
+               machine_jacobian: (jscr (n_b, 4 + 4 n_max, 4), gscr (GS_ROWS, 4 + 4 n_max) rows
+               GS_*, dps (per bearing (4 + 4n, 4n)), tmpq (n_s, n_y))
 
-Kernels (numba, cache=True): ``speed_at``, ``machine_rhs``, ``bearing_local_jacobian``,
-``machine_jacobian``, ``machine_time_derivative``. Per-bearing arrays are passed as homogeneous
-tuples (one entry per bearing). Python: ``MachineSystem``.
+Python: ``MachineSystem``.
 """
 
 from __future__ import annotations
@@ -77,10 +83,10 @@ from numba import njit
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.rotor import Machine, modes
 from tpjb.nonlinear.supports import assemble_supports
-from tpjb.nonlinear.film import OUT_FT, OUT_FX, OUT_FY, OUT_M
 from tpjb.nonlinear.pivot import LAW_RIGID
-from tpjb.nonlinear.system import (BI_LAW, BI_TRANS_LOCK, BP_MASS, BearingBlock, bearing_forces,
-                                   pad_derivatives)
+from tpjb.nonlinear.system import (BI_LAW, BI_TRANS_LOCK, BP_MASS, FORCE_FX, FORCE_FY, FORCE_HX,
+                                   FORCE_HY, JOURNAL_VX, JOURNAL_X, JOURNAL_Y, PAD_STATES, W_OUT,
+                                   BearingBlock, bearing_forces, pad_derivatives)
 
 # Default modal cut-off, as a multiple of the top speed. Chosen by convergence of the linear
 # synchronous unbalance response at the bearing journals (impeller unbalance, 6300 rpm, rotor +
@@ -92,12 +98,15 @@ from tpjb.nonlinear.system import (BI_LAW, BI_TRANS_LOCK, BP_MASS, BearingBlock,
 # tests/nonlinear/test_system.py). Free-free modes converge slowly at the journals because the
 # bearing-constrained shapes need many of them (no residual-flexibility correction is made). The
 # cost per step grows ~30 % from 40 x to 80 x (the implicit integrator is not held by the stiff
-# high modes). The issue's RHS benchmark uses 3 x explicitly.
+# high modes). The RHS benchmark (tests/benchmarks) states its 3 x cut-off explicitly, so that
+# its timing stays that of the bearing blocks and not of the mode count.
 DEFAULT_CUTOFF_FACTOR = 80.0
 
 # scalar parameters (float64 array)
 MP_OMEGA0, MP_ALPHA, MP_OMEGA1, MP_SENSE, MP_PAD_G = range(5)
 MP_SIZE = 5
+# columns of an unbalance row: m e [kg m], phase [rad], then the mode shapes (x row, y row)
+UNB_AMOUNT, UNB_PHASE, UNB_SHAPES = range(3)
 
 
 @njit(cache=True)
@@ -115,26 +124,27 @@ def speed_at(t, mp):
 
 
 @njit(cache=True)
-def _add_unbalance_modal(unb, w, wdot, angle, sense, m, out, offset, sign, divisor):
+def add_unbalance_modal(unb, w, wdot, angle, sense, m, out, offset, sign, divisor):
     """out[offset + i] += sign * Q_i / divisor, Q_i the modal unbalance force of mode i.
 
-    unb rows: (m e [kg m], phase [rad], x-shape of the mode at the station (m), y-shape (m)).
-    F = m e (w^2 [cos ph, sin ph] + sense wdot [sin ph, -cos ph]), ph = sense angle + phase
-    (see `tpjb.nonlinear.rotor.unbalance_force`). sign = divisor = 1 adds the force itself; the
-    time derivative uses sign = +-1 and divisor = 2 h (central difference).
+    unb rows (columns UNB_*): (m e [kg m], phase [rad], x-shape of the mode at the station (m),
+    y-shape (m)). F = m e (w^2 [cos ph, sin ph] + sense wdot [sin ph, -cos ph]),
+    ph = sense angle + phase (see `tpjb.nonlinear.rotor.unbalance_force`). sign = divisor = 1 adds
+    the force itself; the time derivative uses sign = +-1 and divisor = 2 h (central difference).
     """
     for u in range(unb.shape[0]):
-        ph = sense * angle + unb[u, 1]
+        ph = sense * angle + unb[u, UNB_PHASE]
         c = math.cos(ph)
         s = math.sin(ph)
-        fx = unb[u, 0] * (w * w * c + sense * wdot * s)
-        fy = unb[u, 0] * (w * w * s - sense * wdot * c)
+        fx = unb[u, UNB_AMOUNT] * (w * w * c + sense * wdot * s)
+        fy = unb[u, UNB_AMOUNT] * (w * w * s - sense * wdot * c)
         for i in range(m):
-            out[offset + i] += sign * (fx * unb[u, 2 + i] + fy * unb[u, 2 + m + i]) / divisor
+            out[offset + i] += sign * (fx * unb[u, UNB_SHAPES + i]
+                                       + fy * unb[u, UNB_SHAPES + m + i]) / divisor
 
 
 @njit(cache=True)
-def _journal_state(y, phij, hmat, b, m, ns, journal):
+def journal_state(y, phij, hmat, b, m, ns, journal):
     """journal (4,) = (x, y, vx, vy) of bearing b's journal relative to its housing [m, m/s]:
     r = Phi_b eta - H_b q_s, v = Phi_b eta' - H_b q_s' (state layout of `MachineLayout`)."""
     for r in range(2):
@@ -146,22 +156,20 @@ def _journal_state(y, phij, hmat, b, m, ns, journal):
         for j in range(ns):
             pos -= hmat[b, r, j] * y[2 * m + j]
             vel -= hmat[b, r, j] * y[2 * m + ns + j]
-        journal[r] = pos
-        journal[2 + r] = vel
+        journal[JOURNAL_X + r] = pos
+        journal[JOURNAL_VX + r] = vel
 
 
 @njit(cache=True)
-def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat, minv_s, c_s,
-                k_s, pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives, works, out2s,
-                pivot_fs, forces, fm, fs, journal):
+def machine_rhs(t, y, dy, rotor, supports, pad_off, blocks, works, scratch):
     """dy = f(t, y) of the machine system (module docstring). Returns the worst film status.
 
-    mp float64[MP_SIZE]; omega, two_zeta_omega (m,) [rad/s]; gyro (m, m) G_m [-]; grav (m,)
-    Phi^T f_g; unb (n_u, 2 + 2m): per unbalance (m e [kg m], phase [rad], Phi x row (m), Phi y row
-    (m)); phij (n_b, 2, m) journal rows; hmat (n_b, 2, n_s); minv_s, c_s, k_s (n_s, n_s);
-    pad_off int64[n_b] first pad-state index of each bearing; per-bearing tuples as in
-    `system.bearing_forces`; scratch fm (m,), fs (n_s,), journal (4,).
+    rotor, supports, blocks, works: the packed tuples of the module docstring; pad_off int64[n_b]
+    first pad-state index of each bearing; scratch = (fm (m,), fs (n_s,), journal (4,)).
     """
+    mp, omega, two_zeta_omega, gyro, grav, unb, phij = rotor
+    hmat, minv_s, c_s, k_s = supports
+    fm, fs, journal = scratch
     m = omega.shape[0]
     ns = minv_s.shape[0]
     nb = phij.shape[0]
@@ -178,7 +186,7 @@ def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat
         for j in range(m):
             g += gyro[i, j] * y[o_etad + j]
         fm[i] -= sense * w * g
-    _add_unbalance_modal(unb, w, wdot, angle, sense, m, fm, 0, 1.0, 1.0)
+    add_unbalance_modal(unb, w, wdot, angle, sense, m, fm, 0, 1.0, 1.0)
     for i in range(ns):
         f = 0.0
         for j in range(ns):
@@ -186,20 +194,21 @@ def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat
         fs[i] = f
     worst = 0
     for b in range(nb):
-        _journal_state(y, phij, hmat, b, m, ns, journal)
-        n = pivot_fs[b].shape[0]
-        pads = y[pad_off[b]:pad_off[b] + 4 * n].reshape((n, 4))
-        st = bearing_forces(bps[b], bis[b], stations[b], cosphis[b], sinphis[b], w, journal, pads,
-                            p2s[b], actives[b], works[b], out2s[b], pivot_fs[b], forces[b])
+        bp, bi, stations3, cosphi, sinphi = blocks[b]
+        p2, active2, work, out2, pivot_f, fb = works[b]
+        journal_state(y, phij, hmat, b, m, ns, journal)
+        n = pivot_f.shape[0]
+        pads = y[pad_off[b]:pad_off[b] + PAD_STATES * n].reshape((n, PAD_STATES))
+        st = bearing_forces(bp, bi, stations3, cosphi, sinphi, w, journal, pads, p2, active2,
+                            work, out2, pivot_f, fb)
         if st > worst:
             worst = st
-        fb = forces[b]
         if ns > 0:
-            _pad_weight_on_housing(bps[b], bis[b], cosphis[b], sinphis[b], mp[MP_PAD_G], fb)
+            _pad_weight_on_housing(bp, bi, cosphi, sinphi, mp[MP_PAD_G], fb)
         for i in range(m):
-            fm[i] += phij[b, 0, i] * fb[0] + phij[b, 1, i] * fb[1]
+            fm[i] += phij[b, JOURNAL_X, i] * fb[FORCE_FX] + phij[b, JOURNAL_Y, i] * fb[FORCE_FY]
         for j in range(ns):
-            fs[j] += hmat[b, 0, j] * fb[2] + hmat[b, 1, j] * fb[3]
+            fs[j] += hmat[b, JOURNAL_X, j] * fb[FORCE_HX] + hmat[b, JOURNAL_Y, j] * fb[FORCE_HY]
     if worst == 1:
         for i in range(dy.shape[0]):
             dy[i] = math.nan
@@ -214,33 +223,35 @@ def machine_rhs(t, y, dy, mp, omega, two_zeta_omega, gyro, grav, unb, phij, hmat
             a += minv_s[i, j] * fs[j]
         dy[o_qd + i] = a
     for b in range(nb):
+        bp, bi, stations3, cosphi, sinphi = blocks[b]
+        out2 = works[b][W_OUT]
         ax = 0.0
         ay = 0.0
         for j in range(ns):
-            ax += hmat[b, 0, j] * dy[o_qd + j]
-            ay += hmat[b, 1, j] * dy[o_qd + j]
-        n = pivot_fs[b].shape[0]
-        pads = y[pad_off[b]:pad_off[b] + 4 * n].reshape((n, 4))
-        dpads = dy[pad_off[b]:pad_off[b] + 4 * n].reshape((n, 4))
-        pad_derivatives(bps[b], bis[b], cosphis[b], sinphis[b], pads, out2s[b], ax,
-                        ay + mp[MP_PAD_G], dpads)
+            ax += hmat[b, JOURNAL_X, j] * dy[o_qd + j]
+            ay += hmat[b, JOURNAL_Y, j] * dy[o_qd + j]
+        n = out2.shape[0]
+        pads = y[pad_off[b]:pad_off[b] + PAD_STATES * n].reshape((n, PAD_STATES))
+        dpads = dy[pad_off[b]:pad_off[b] + PAD_STATES * n].reshape((n, PAD_STATES))
+        pad_derivatives(bp, bi, cosphi, sinphi, pads, out2, ax, ay + mp[MP_PAD_G], dpads)
     return worst
 
 
 @njit(cache=True)
 def _pad_weight_on_housing(bp, bi, cosphi, sinphi, pad_g, force):
     """Add w_b (module docstring), the pads' weight carried by the housing through the tangential
-    constraint (and the radial one of a rigid pivot), to the housing force force[2:4] [N]."""
+    constraint (and the radial one of a rigid pivot), to the housing force force[FORCE_HX],
+    force[FORCE_HY] [N]."""
     wgt = bp[BP_MASS] * pad_g
     locked = bi[BI_TRANS_LOCK] != 0 or bi[BI_LAW] == LAW_RIGID
     for k in range(cosphi.shape[0]):
         c = cosphi[k]
         s = sinphi[k]
-        force[2] += wgt * c * s          # -W cos(phi) e_t, e_t = (-sin, cos)
-        force[3] -= wgt * c * c
+        force[FORCE_HX] += wgt * c * s          # -W cos(phi) e_t, e_t = (-sin, cos)
+        force[FORCE_HY] -= wgt * c * c
         if locked:
-            force[2] -= wgt * s * c      # -W sin(phi) e_r
-            force[3] -= wgt * s * s
+            force[FORCE_HX] -= wgt * s * c      # -W sin(phi) e_r
+            force[FORCE_HY] -= wgt * s * s
 
 
 def pad_housing_mass(blocks, hmat) -> np.ndarray:
@@ -257,210 +268,6 @@ def pad_housing_mass(blocks, hmat) -> np.ndarray:
             m2 += blk.pad.mass * (np.outer(et, et) + (np.outer(er, er) if locked else 0.0))
         out += H.T @ m2 @ H
     return out
-
-
-@njit(cache=True)
-def _block_outputs(bp, bi, stations3, cosphi, sinphi, speed, pad_g, journal, pads, p2, active2,
-                   work, out2, pivot_f, force, dpads, g):
-    """g = (F_x, F_y, H_x, H_y, direct pad derivatives (n, 4) flattened) of one bearing block."""
-    st = bearing_forces(bp, bi, stations3, cosphi, sinphi, speed, journal, pads, p2, active2, work,
-                        out2, pivot_f, force)
-    pad_derivatives(bp, bi, cosphi, sinphi, pads, out2, 0.0, pad_g, dpads)
-    for i in range(4):
-        g[i] = force[i]
-    n = pads.shape[0]
-    for k in range(n):
-        for c in range(4):
-            g[4 + 4 * k + c] = dpads[k, c]
-    return st
-
-
-@njit(cache=True)
-def bearing_local_jacobian(bp, bi, stations3, cosphi, sinphi, speed, pad_g, journal, pads, p2,
-                           active2, work, out2, pivot_f, force, dpads, jtmp, ptmp, g0, g1, base,
-                           dj, dp):
-    """Forward-difference derivatives of the bearing-block outputs g (4 + 4n) with respect to the
-    journal-relative state r (4) -> dj (4 + 4n, 4) and the pad states (n, 4) -> dp (4 + 4n, 4n).
-    Scratch: jtmp (4,), ptmp (n, 4), dpads (n, 4), g0, g1 (4 + 4n,), base (6, n). Returns the
-    worst film status."""
-    n = pads.shape[0]
-    eps = 1.4901161193847656e-08
-    worst = _block_outputs(bp, bi, stations3, cosphi, sinphi, speed, pad_g, journal, pads, p2,
-                           active2, work, out2, pivot_f, force, dpads, g0)
-    for k in range(n):
-        base[0, k] = out2[k, OUT_FX]
-        base[1, k] = out2[k, OUT_FY]
-        base[2, k] = pivot_f[k]
-        base[3, k] = out2[k, OUT_FT]
-        base[4, k] = out2[k, OUT_M]
-    for c in range(4):
-        for i in range(4):
-            jtmp[i] = journal[i]
-        h = eps * max(abs(journal[c]), 1e-6 if c < 2 else 1e-3)
-        jtmp[c] += h
-        st = _block_outputs(bp, bi, stations3, cosphi, sinphi, speed, pad_g, jtmp, pads, p2,
-                            active2, work, out2, pivot_f, force, dpads, g1)
-        if st > worst:
-            worst = st
-        for i in range(g0.shape[0]):
-            dj[i, c] = (g1[i] - g0[i]) / h
-    for i in range(dp.shape[0]):
-        for j in range(dp.shape[1]):
-            dp[i, j] = 0.0
-    for c in range(4):
-        for k in range(n):
-            for i in range(4):
-                ptmp[k, i] = pads[k, i]
-            h = eps * max(abs(pads[k, c]), 1e-6 if c < 2 else 1e-3)
-            base[5, k] = h
-            ptmp[k, c] += h
-        st = _block_outputs(bp, bi, stations3, cosphi, sinphi, speed, pad_g, journal, ptmp, p2,
-                            active2, work, out2, pivot_f, force, dpads, g1)
-        if st > worst:
-            worst = st
-        for k in range(n):
-            h = base[5, k]
-            col = 4 * k + c
-            dp[0, col] = (out2[k, OUT_FX] - base[0, k]) / h
-            dp[1, col] = (out2[k, OUT_FY] - base[1, k]) / h
-            dfp = (pivot_f[k] - base[2, k]) / h
-            dft = (out2[k, OUT_FT] - base[3, k]) / h
-            dp[2, col] = dfp * cosphi[k] - dft * sinphi[k]
-            dp[3, col] = dfp * sinphi[k] + dft * cosphi[k]
-            for r in range(4):
-                row = 4 + 4 * k + r
-                dp[row, col] = (g1[row] - g0[row]) / h
-    return worst
-
-
-@njit(cache=True)
-def machine_jacobian(t, y, jac, mp, omega, two_zeta_omega, gyro, phij, hmat, minv_s, c_s, k_s,
-                     pad_off, bps, bis, stations, cosphis, sinphis, p2s, actives, works, out2s,
-                     pivot_fs, forces, jscr, gscr, dps, tmpq):
-    """Jacobian df/dy (n_y, n_y) of `machine_rhs` at (t, y), assembled from the per-bearing local
-    derivatives (module docstring). Scratch: jscr (n_b, 4 + 4 n_max, 4) journal derivatives,
-    gscr (14, 4 + 4 n_max) (rows 0-1 outputs, 4 pad copy, 5 journal copy, 6 journal, 7 pad
-    derivatives, 8-13 per-pad base values), dps (tuple per bearing of (4 + 4n, 4n)), tmpq (ns, n_y).
-    Returns the worst film status."""
-    m = omega.shape[0]
-    ns = minv_s.shape[0]
-    nb = phij.shape[0]
-    ny = y.shape[0]
-    w, wdot, angle = speed_at(t, mp)
-    sense = mp[MP_SENSE]
-    o_etad = m
-    o_q = 2 * m
-    o_qd = 2 * m + ns
-    for i in range(ny):
-        for j in range(ny):
-            jac[i, j] = 0.0
-    for i in range(m):
-        jac[i, o_etad + i] = 1.0
-        jac[o_etad + i, i] = -omega[i] * omega[i]
-        jac[o_etad + i, o_etad + i] -= two_zeta_omega[i]
-        for j in range(m):
-            jac[o_etad + i, o_etad + j] -= sense * w * gyro[i, j]
-    for i in range(ns):
-        jac[o_q + i, o_qd + i] = 1.0
-    # support generalised force rows, before M_s^-1: tmpq (ns, ny)
-    for i in range(ns):
-        for j in range(ny):
-            tmpq[i, j] = 0.0
-        for j in range(ns):
-            tmpq[i, o_q + j] = -k_s[i, j]
-            tmpq[i, o_qd + j] = -c_s[i, j]
-    worst = 0
-    journal = gscr[6]
-    for b in range(nb):
-        n = pivot_fs[b].shape[0]
-        ng = 4 + 4 * n
-        _journal_state(y, phij, hmat, b, m, ns, journal)
-        off = pad_off[b]
-        pads = y[off:off + 4 * n].reshape((n, 4))
-        dj = jscr[b]
-        dp = dps[b]
-        st = bearing_local_jacobian(
-            bps[b], bis[b], stations[b], cosphis[b], sinphis[b], w, mp[MP_PAD_G], journal, pads,
-            p2s[b], actives[b], works[b], out2s[b], pivot_fs[b], forces[b],
-            gscr[7, :4 * n].reshape((n, 4)), gscr[5, :4], gscr[4, :4 * n].reshape((n, 4)),
-            gscr[0, :ng], gscr[1, :ng], gscr[8:14, :n],
-            dj, dp)
-        if st > worst:
-            worst = st
-        # chain rule: r = (Phi_b eta - H_b q, Phi_b etad - H_b qd); outputs rows g
-        for gi in range(ng):
-            # target row in the Jacobian / support scratch
-            for c in range(4):
-                d = dj[gi, c]
-                if d == 0.0:
-                    continue
-                r = c % 2
-                vel = c >= 2
-                for i in range(m):
-                    col = (o_etad + i) if vel else i
-                    val = d * phij[b, r, i]
-                    _scatter(jac, tmpq, gi, col, val, b, phij, hmat, m, ns, o_etad, off)
-                for j in range(ns):
-                    col = (o_qd + j) if vel else (o_q + j)
-                    val = -d * hmat[b, r, j]
-                    _scatter(jac, tmpq, gi, col, val, b, phij, hmat, m, ns, o_etad, off)
-            for pc in range(4 * n):
-                d = dp[gi, pc]
-                if d != 0.0:
-                    _scatter(jac, tmpq, gi, off + pc, d, b, phij, hmat, m, ns, o_etad, off)
-    # q'' rows = M_s^-1 tmpq
-    for i in range(ns):
-        for j in range(ny):
-            a = 0.0
-            for k in range(ns):
-                a += minv_s[i, k] * tmpq[k, j]
-            jac[o_qd + i, j] = a
-    # housing-acceleration term of every pad xi row: - (cos, sin) . H_b q''
-    if ns > 0:
-        for b in range(nb):
-            n = pivot_fs[b].shape[0]
-            off = pad_off[b]
-            for k in range(n):
-                row = off + 4 * k + 2
-                cph = cosphis[b][k]
-                sph = sinphis[b][k]
-                for j in range(ns):
-                    coef = cph * hmat[b, 0, j] + sph * hmat[b, 1, j]
-                    if coef != 0.0:
-                        for col in range(ny):
-                            jac[row, col] -= coef * jac[o_qd + j, col]
-    return worst
-
-
-@njit(cache=True)
-def _scatter(jac, tmpq, gi, col, val, b, phij, hmat, m, ns, o_etad, off):
-    """Add the derivative `val` of bearing-block output gi (w.r.t. state `col`) where it belongs:
-    F_b -> modal rows through Phi_b^T, h_b -> support rows through H_b^T, pad rows directly."""
-    if gi < 2:
-        for i in range(m):
-            jac[o_etad + i, col] += phij[b, gi, i] * val
-    elif gi < 4:
-        for j in range(ns):
-            tmpq[j, col] += hmat[b, gi - 2, j] * val
-    else:
-        jac[off + gi - 4, col] += val
-
-
-@njit(cache=True)
-def machine_time_derivative(t, y, mp, unb, m, dfdt):
-    """Explicit time derivative of `machine_rhs` (n_y,): only the unbalance load depends on t
-    (through the shaft angle and speed); zero elsewhere. Central difference in t of the modal
-    unbalance force (its only t-dependence), step 1e-7 of a revolution."""
-    for i in range(dfdt.shape[0]):
-        dfdt[i] = 0.0
-    if unb.shape[0] == 0:
-        return
-    w, wdot, angle = speed_at(t, mp)
-    h = 1e-7 * 2.0 * math.pi / max(w, 1e-6)
-    sense = mp[MP_SENSE]
-    for sgn in (1.0, -1.0):
-        w2, wd2, a2 = speed_at(t + sgn * h, mp)
-        _add_unbalance_modal(unb, w2, wd2, a2, sense, m, dfdt, m, sgn, 2.0 * h)
 
 
 @dataclass(frozen=True)
@@ -550,44 +357,62 @@ class MachineSystem:
         self.fm = np.zeros(m)
         self.fs = np.zeros(ns)
         self.journal = np.zeros(4)
-        bl = self.blocks
-        self._tuples = (tuple(b.bp for b in bl), tuple(b.bi for b in bl),
-                        tuple(b.film.stations for b in bl), tuple(b.cosphi for b in bl),
-                        tuple(b.sinphi for b in bl), tuple(b.film.pressure for b in bl),
-                        tuple(b.film.active for b in bl), tuple(b.film.work for b in bl),
-                        tuple(b.film.out for b in bl), tuple(b.pivot_f for b in bl),
-                        tuple(b.force for b in bl))
+        self._packed = ((self.mp, self.omega, self.two_zeta_omega, self.gyro, self.grav, self.unb,
+                         self.phij),
+                        (self.hmat, self.minv_s, self.c_s, self.k_s), self.pad_off,
+                        tuple(b.kernel_args() for b in self.blocks),
+                        tuple(b.kernel_work() for b in self.blocks))
+        self._rhs_args = (*self._packed, (self.fm, self.fs, self.journal))
 
     def kernel_args(self) -> tuple:
-        """Arguments of `machine_rhs` after (t, y, dy)."""
-        return (self.mp, self.omega, self.two_zeta_omega, self.gyro, self.grav, self.unb,
-                self.phij, self.hmat, self.minv_s, self.c_s, self.k_s, self.pad_off,
-                *self._tuples, self.fm, self.fs, self.journal)
+        """Arguments of `machine_rhs` after (t, y, dy): (rotor, supports, pad_off, blocks, works,
+        scratch), the packed tuples of the module docstring."""
+        return self._rhs_args
 
     def rhs_into(self, t: float, y: np.ndarray, dy: np.ndarray) -> int:
-        return machine_rhs(float(t), y, dy, *self.kernel_args())
+        return machine_rhs(float(t), y, dy, *self._rhs_args)
 
     def rhs(self, t: float, y) -> np.ndarray:
         y = np.ascontiguousarray(y, dtype=float)
         dy = np.empty_like(y)
-        machine_rhs(float(t), y, dy, *self.kernel_args())
+        machine_rhs(float(t), y, dy, *self._rhs_args)
         return dy
 
     def jacobian_args(self) -> tuple:
-        """Arguments of `machine_jacobian` after (t, y, jac)."""
-        if not hasattr(self, "_jac_scratch"):
-            nmax = max(self.layout.pad_counts)
-            nb = len(self.blocks)
-            self._jac_scratch = (np.zeros((nb, 4 + 4 * nmax, 4)), np.zeros((14, 4 + 4 * nmax)),
-                                 tuple(np.zeros((4 + 4 * b.n_pads, 4 * b.n_pads))
-                                       for b in self.blocks),
-                                 np.zeros((self.layout.n_support, self.layout.size)))
-        return (self.mp, self.omega, self.two_zeta_omega, self.gyro, self.phij, self.hmat,
-                self.minv_s, self.c_s, self.k_s, self.pad_off, *self._tuples, *self._jac_scratch)
+        """Arguments of `machine_derivatives.machine_jacobian` after (t, y, jac): (rotor,
+        supports, pad_off, blocks, works, scratch)."""
+        if not hasattr(self, "_jac_args"):
+            from tpjb.nonlinear.machine_derivatives import jacobian_scratch
+
+            self._jac_args = (*self._packed, jacobian_scratch(self.layout))
+        return self._jac_args
 
     def jacobian_into(self, t: float, y: np.ndarray, jac: np.ndarray) -> int:
         """Structured forward-difference Jacobian into jac (n_y, n_y); returns the film status."""
+        from tpjb.nonlinear.machine_derivatives import machine_jacobian
+
         return machine_jacobian(float(t), y, jac, *self.jacobian_args())
+
+    def state_scales(self) -> np.ndarray:
+        """Characteristic magnitudes s_i (n_y,) of the state (error-control weights): positions C
+        (the smallest set clearance; modal coordinates scaled by 1 / max |Phi| of the journal rows,
+        so that C of journal motion is one unit), tilts C / (R + t), velocities those times the
+        top speed."""
+        lay = self.layout
+        C = min(b.clearance for b in self.blocks)
+        w = max(self.mp[MP_OMEGA0], self.mp[MP_OMEGA1])
+        m, ns = lay.n_modes, lay.n_support
+        s = np.empty(lay.size)
+        phimax = np.max(np.abs(self.phij), axis=(0, 1))
+        s[:m] = C / np.maximum(phimax, 1e-12)
+        s[m:2 * m] = s[:m] * w
+        s[2 * m:2 * m + ns] = C
+        s[2 * m + ns:2 * m + 2 * ns] = C * w
+        for blk, off, n in zip(self.blocks, lay.pad_offsets, lay.pad_counts):
+            c = blk.clearance
+            arm = blk.film.arm
+            s[off:off + 4 * n].reshape(n, 4)[:] = [c, c / arm, c * w, c / arm * w]
+        return s
 
     def jacobian(self, t: float, y, rel: float = 1e-7) -> np.ndarray:
         """Plain central-difference Jacobian (reference for tests; one RHS pair per column)."""

@@ -1,5 +1,14 @@
 """Transient results: decimated records, per-revolution statistics, post-processing, save/load.
 
+Both result types (`TransientResult` of a bearing-only run, `MachineResult` of a machine run)
+carry the same names for what they share: status, message, success, solver (counters), metadata,
+the records t, state, pivot_load, h_min, film_force and the statistics rev_journal, rev_pads, and
+`to_dict()` (plain JSON types: kind, status, message, success, solver, metadata, array shapes).
+status is one of STATUSES: "running" (a checkpoint or a partial result while the run goes on),
+"finished" (the run reached its end), "stopped" (an unphysical state stopped it: the partial
+result of a `SimulationError`). Files written before these names read "ok" for finished and
+"failed" for stopped; `status` reads them in the new names (LEGACY_STATUS).
+
 A `TransientResult` carries (SI throughout; `UNITS` names every array's unit):
 
 * records at uniform times (decimated): t (n_rec,) [s]; state (n_rec, n_y) (layout in
@@ -12,7 +21,7 @@ A `TransientResult` carries (SI throughout; `UNITS` names every array's unit):
   the revolution, of the impact peaks: the first local maximum of the pivot load after each
   closure), minimum film thickness [m], and that spike's excess f - F_r over the film's radial
   load on the pad at the same instant [N] (the pad-inertia part of the impact,
-  `integrate._pad_episode`) (index names `integrate.P_*`, `integrate.J_*`);
+  `step_stats.pad_episode`) (index names `step_stats.P_*`, `step_stats.J_*`);
 * metadata: a JSON-able dict with the full input (system.to_dict()), tolerances, solver counters,
   status and message, software version and units.
 
@@ -34,9 +43,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tpjb.nonlinear.errors import InputError
-from tpjb.nonlinear.integrate import (J_RMAX, J_XMAX, J_XMIN, J_YMAX, J_YMIN, P_HMIN,
-                                      P_IMPACTS, P_MAX, P_MIN, P_SPIKE, P_SPIKE_EXCESS,
-                                      P_UNLOADED)
+from tpjb.nonlinear.step_stats import (J_RMAX, J_XMAX, J_XMIN, J_YMAX, J_YMIN, MJ_FXMAX,
+                                       MJ_FXMIN, MJ_FYMAX, MJ_FYMIN, MJ_RMAX, MJ_XMAX, MJ_XMIN,
+                                       MJ_YMAX, MJ_YMIN, P_HMIN, P_IMPACTS, P_MAX, P_MIN, P_SPIKE,
+                                       P_SPIKE_EXCESS, P_UNLOADED)
 
 FORMAT = "tpjb-transient-1"
 UNITS = {"t": "s", "state": "SI: m, rad, m/s, rad/s (see state_names)", "pivot_load": "N",
@@ -44,6 +54,17 @@ UNITS = {"t": "s", "state": "SI: m, rad, m/s, rad/s (see state_names)", "pivot_l
          "rev_pads": "N, N, s, count, N, m, N (max, min, unloaded time, impacts, spike, h_min, "
                      "spike excess over the film load)"}
 ARRAYS = ("t", "state", "pivot_load", "h_min", "film_force", "rev_start", "rev_journal", "rev_pads")
+STATUS_RUNNING, STATUS_FINISHED, STATUS_STOPPED = "running", "finished", "stopped"
+STATUSES = (STATUS_RUNNING, STATUS_FINISHED, STATUS_STOPPED)
+LEGACY_STATUS = {"ok": STATUS_FINISHED, "failed": STATUS_STOPPED}
+
+
+def normalize_status(status: str) -> str:
+    """status in the names of STATUSES (the legacy "ok" / "failed" mapped); InputError otherwise."""
+    status = LEGACY_STATUS.get(status, status)
+    if status not in STATUSES:
+        raise InputError("status", status, f"one of {STATUSES} (or legacy {tuple(LEGACY_STATUS)})")
+    return status
 
 
 def software_version() -> str:
@@ -56,9 +77,47 @@ def software_version() -> str:
         return "unknown"
 
 
+class RunResult:
+    """What both result types share (module docstring): status, message, success, solver and
+    to_dict(), read from `metadata`; subclasses are dataclasses with the arrays of ARRAY_FIELDS."""
+
+    ARRAY_FIELDS: tuple = ()
+    metadata: dict
+
+    @property
+    def status(self) -> str:
+        """"running", "finished" or "stopped" ("" when the metadata does not say)."""
+        s = str(self.metadata.get("status", ""))
+        return LEGACY_STATUS.get(s, s)
+
+    @property
+    def message(self) -> str:
+        return str(self.metadata.get("message", ""))
+
+    @property
+    def success(self) -> bool:
+        """True when the run reached its end (status "finished")."""
+        return self.status == STATUS_FINISHED
+
+    @property
+    def solver(self) -> dict:
+        """Solver counters: steps, rejected, rhs_evaluations, jacobians, wall_s, t_end_s."""
+        return dict(self.metadata.get("solver", {}))
+
+    def to_dict(self) -> dict:
+        """Plain JSON types: kind, status, message, success, solver, metadata and array shapes
+        (not the arrays)."""
+        return {"kind": self.metadata.get("kind", ""), "status": self.status,
+                "message": self.message, "success": self.success, "solver": self.solver,
+                "metadata": self.metadata,
+                "shapes": {k: list(getattr(self, k).shape) for k in self.ARRAY_FIELDS}}
+
+
 @dataclass
-class TransientResult:
+class TransientResult(RunResult):
     """Records and statistics of one transient run (module docstring). Arrays SI."""
+
+    ARRAY_FIELDS = ARRAYS
 
     t: np.ndarray
     state: np.ndarray
@@ -84,18 +143,9 @@ class TransientResult:
     def clearance(self) -> float:
         return float(self.metadata["clearance_m"])
 
-    @property
-    def status(self) -> str:
-        return str(self.metadata.get("status", ""))
-
     def journal(self) -> tuple[np.ndarray, np.ndarray]:
         """Recorded journal centre (x, y) [m], relative to the housing."""
         return self.state[:, 0], self.state[:, 1]
-
-    def to_dict(self) -> dict:
-        """Metadata plus array shapes (not the arrays)."""
-        return {"metadata": self.metadata,
-                "shapes": {k: list(getattr(self, k).shape) for k in ARRAYS}}
 
     # ---- save / load ---------------------------------------------------------------------------
     def save(self, path) -> str:
@@ -248,7 +298,7 @@ MACHINE_UNITS = {"t": "s", "speed": "rad/s", "state": "SI (modal coordinates, m,
 
 
 @dataclass
-class MachineResult:
+class MachineResult(RunResult):
     """Records and per-revolution statistics of a machine run (constant speed or ramp), SI.
 
     Records at uniform times: t (n_rec,) [s], speed (n_rec,) [rad/s], state (n_rec, n_y),
@@ -256,10 +306,13 @@ class MachineResult:
     pivot_load / h_min (n_rec, n_pads_total) (bearings in order, their pads in order), film_force
     (n_rec, 2 n_b) on each journal. Per shaft revolution (statistics at every step): rev_time,
     rev_speed (n_rev,) at the revolution's first step; rev_journal (n_rev, n_b, 9) with columns
-    `integrate.MJ_*` (journal radius max, x/y min/max relative to the housing [m], film force
-    F_x/F_y min/max [N]); rev_pads (6, n_rev, n_pads_total) as `TransientResult.rev_pads`.
-    metadata: input, bearing names, pad counts, clearances, solver counters, status, version.
+    `step_stats.MJ_*` (journal radius max, x/y min/max relative to the housing [m], film force
+    F_x/F_y min/max [N]); rev_pads (N_PAD_STATS, n_rev, n_pads_total) as
+    `TransientResult.rev_pads`. metadata: input, bearing names, pad counts, clearances, solver
+    counters, status, message, version.
     """
+
+    ARRAY_FIELDS = MACHINE_ARRAYS
 
     t: np.ndarray
     speed: np.ndarray
@@ -315,12 +368,12 @@ def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3,
     jump_window - 1 revolutions of the run cannot be confirmed and is not listed.
     """
     rj = result.rev_journal[:, bearing]
-    ok = np.isfinite(rj[:, 0]) & (rj[:, 0] > -np.inf) & (result.rev_time >= 0)
+    ok = np.isfinite(rj[:, MJ_RMAX]) & (rj[:, MJ_RMAX] > -np.inf) & (result.rev_time >= 0)
     ok[-1:] = False             # the last revolution is cut by the end of the run
     sp = result.rev_speed[ok]
     rj = rj[ok]
-    half_pp = 0.5 * np.maximum(rj[:, 2] - rj[:, 1], rj[:, 4] - rj[:, 3])
-    dyn = 0.5 * np.maximum(rj[:, 6] - rj[:, 5], rj[:, 8] - rj[:, 7])
+    half_pp = 0.5 * np.maximum(rj[:, MJ_XMAX] - rj[:, MJ_XMIN], rj[:, MJ_YMAX] - rj[:, MJ_YMIN])
+    dyn = 0.5 * np.maximum(rj[:, MJ_FXMAX] - rj[:, MJ_FXMIN], rj[:, MJ_FYMAX] - rj[:, MJ_FYMIN])
     sl = result.pad_slice(bearing)
     rp = result.rev_pads[:, ok][:, :, sl]
     dur = np.diff(np.append(result.rev_time, result.t[-1]))[ok]
@@ -341,7 +394,7 @@ def speed_response(result: MachineResult, bearing: int, jump_drop: float = 0.3,
         i += 1
     i_pk = int(np.argmax(half_pp)) if half_pp.size else 0
     return {
-        "speed": sp, "peak": rj[:, 0], "half_pp": half_pp, "dynamic_load": dyn,
+        "speed": sp, "peak": rj[:, MJ_RMAX], "half_pp": half_pp, "dynamic_load": dyn,
         "pivot_max": rp[P_MAX], "pivot_min": rp[P_MIN], "unloaded": unl,
         "peak_speed": float(sp[i_pk]) if sp.size else math.nan,
         "peak_half_pp": float(half_pp[i_pk]) if sp.size else math.nan,

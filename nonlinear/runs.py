@@ -1,25 +1,32 @@
-"""Transient runs of the bearing-only system: constant speed until periodic, with records.
+"""Transient runs: the drivers of the compiled integrator, and the two runs built on them.
 
     run_orbit(system, y0, *, revolutions=50, min_revolutions=4, periodic_tol=1e-3,
               samples_per_rev=360, tolerance=Tolerance(), progress=True, t0=0.0)
         -> TransientResult
 
-The run advances one revolution (period T = 2 pi / Omega) at a time with the compiled
-`integrate.ode23s_bearing`, recording `samples_per_rev` phase-locked samples per revolution, and
-stops when the recorded journal orbit changes by less than `periodic_tol` (fraction of the set
-clearance, largest change of x or y between corresponding samples of consecutive revolutions) on
-two consecutive revolutions after at least `min_revolutions`, or after `revolutions`.
-The initial state y0 comes from the caller (e.g. the linear static equilibrium; nonlinear/ does
-not import tpjb.linear).
+Bearing-only system (`system.BearingSystem`) at constant speed: the run advances one revolution
+(period T = 2 pi / Omega) at a time, recording `samples_per_rev` phase-locked samples per
+revolution, and stops when the recorded journal orbit changes by less than `periodic_tol`
+(fraction of the set clearance, largest change of x or y between corresponding samples of
+consecutive revolutions) on two consecutive revolutions after at least `min_revolutions`, or after
+`revolutions`. The initial state y0 comes from the caller (e.g. the linear static equilibrium;
+nonlinear/ does not import tpjb.linear).
 
-A film contact (h <= 0) or a NaN state stops the run with `SimulationError` naming the bearing,
-the pad, the time and h_min; `.partial` holds the `TransientResult` up to the last accepted step.
-A tqdm bar shows revolutions, speed and simulated time.
-
-    run_machine(system, y0, t_end, *, tolerance, dt_out, chunks, progress, checkpoint)
+    run_machine(system, y0, t_end, *, tolerance, dt_out, chunks, progress, checkpoint, resume)
         -> MachineResult
+
 Machine system (`machine_system.MachineSystem`, constant speed or speed ramp): records at uniform
 times and statistics per shaft revolution; optional atomic checkpoint file after every chunk.
+
+A film contact (h <= 0) or a NaN state stops a run with `SimulationError` naming the bearing, the
+pad, the time and h_min; `.partial` holds the result up to the last accepted step. A tqdm bar
+shows the progress.
+
+Drivers (scipy's OdeSolver pattern): `Integrator` keeps what every run has, the loop state
+(`counters`, `integrate.C_*`), the linear-algebra work arrays, the status ("running" until a
+stop: "stopped"), wall time, the result's common metadata, the failure message and checkpoint /
+restore; `BearingIntegrator` and `MachineIntegrator` supply only their problem
+(`tpjb.nonlinear.problems`), its control values, result type and failure location.
 """
 
 from __future__ import annotations
@@ -31,129 +38,244 @@ import time
 import numpy as np
 
 from tpjb.nonlinear.errors import InputError, SimulationError
+from tpjb.nonlinear.film import OUT_HMIN
 from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_H, C_JAC, C_NREC,
-                                      C_REJECT, C_STEPS, C_T, C_TOUT, N_COUNTERS, N_PAD_STATS,
-                                      P_HMIN, P_MIN, RUN_CONTACT, RUN_DONE, RUN_MESSAGES,
-                                      Tolerance, ode23s_bearing, ode23s_machine, state_scales)
-from tpjb.nonlinear.results import TransientResult, periodicity, software_version
+                                      C_REJECT, C_STEPS, C_T, C_TOUT, CTL_SIZE, N_COUNTERS,
+                                      N_PAD_STATS, N_VEC, RUN_CONTACT, RUN_DONE, RUN_MESSAGES,
+                                      Tolerance, rosenbrock, state_scales)
+from tpjb.nonlinear.problems import CONTACT_BEARING_STRIDE, bearing_problem, machine_problem
+from tpjb.nonlinear.results import (STATUS_FINISHED, STATUS_RUNNING, STATUS_STOPPED,
+                                    MachineResult, TransientResult, normalize_status, periodicity,
+                                    software_version)
+from tpjb.nonlinear.step_stats import (EPISODE_LOADED, BearingRecords, MachineRecords,
+                                       bearing_stats, machine_stats, records)
+from tpjb.nonlinear.system import FORCE_FX, FORCE_FY
+
+METHOD = "ode23s (Rosenbrock 2(3), L-stable, error control)"
 
 
-class BearingIntegrator:
-    """Buffers and state of one integration of a `system.BearingSystem` (advance in chunks).
+class Integrator:
+    """One integration of a system, advanced in chunks (base of the drivers).
 
-    BearingIntegrator(system, y0, t0=0.0, tolerance=Tolerance(), samples_per_rev=360,
-    max_revolutions=50). `advance(t_end)` -> RUN_* code; `result(status, message)` ->
-    TransientResult of everything so far.
+    Contract (what a subclass provides, what the base keeps):
+
+    1. The subclass constructor calls `Integrator.__init__(system, y0, tolerance)` (checks y0 and
+       tolerance, allocates counters, linear-algebra arrays, scales), then builds `self.stats`
+       (`step_stats` statistics), `self.records` (record buffers named like the result fields)
+       and `self.problem`, and calls `_start(t0, pivot_loads)` after writing record 0.
+    2. `advance(t_end)` (public) runs `integrate.rosenbrock` from the current state to t_end,
+       keeps wall time and `status`, and returns its RUN_* code; the subclass gives the control
+       values (`_control(t_end)`) and may limit t_end (`_end(t_end)`).
+    3. `result(status, message, extra)` assembles the common metadata (kind, version, input,
+       tolerance, method, status, message, solver counters) around the subclass's
+       (`_metadata()`, `_result(meta, recs)`); `failure(code)` the SimulationError from the
+       subclass's `_reason(code)`; `resume_state()` / `restore(path)` checkpoints.
     """
 
-    def __init__(self, system, y0, t0: float = 0.0, tolerance: Tolerance = Tolerance(),
-                 samples_per_rev: int = 360, max_revolutions: int = 50):
+    kind = ""
+    result_type = None
+
+    def __init__(self, system, y0, tolerance: Tolerance):
         ny = system.layout.size
         y0 = np.array(y0, dtype=float)
         if y0.shape != (ny,) or not np.all(np.isfinite(y0)):
             raise InputError("y0", y0.shape, f"a finite state of shape ({ny},)")
-        if not (isinstance(samples_per_rev, int) and 4 <= samples_per_rev <= 100000):
-            raise InputError("samples_per_rev", samples_per_rev, "an integer in [4, 100000]")
         if not isinstance(tolerance, Tolerance):
             raise InputError("tolerance", tolerance, "an integrate.Tolerance")
         self.system = system
         self.tolerance = tolerance
-        self.samples = samples_per_rev
-        self.T = 2.0 * math.pi / system.speed
-        self.t0 = float(t0)
         self.y = y0
-        n = system.layout.n_pads
-        n_rev = int(max_revolutions)
-        n_rec = n_rev * samples_per_rev + 1
-        self.rec_t = np.zeros(n_rec)
-        self.rec_y = np.zeros((n_rec, ny))
-        self.rec_piv = np.zeros((n_rec, n))
-        self.rec_hmin = np.zeros((n_rec, n))
-        self.rec_ff = np.zeros((n_rec, 2))
-        self.jst = np.zeros((n_rev, 5))
-        self.jst[:, [1, 3]] = np.inf
-        self.jst[:, [2, 4]] = -np.inf
-        self.pst = np.zeros((N_PAD_STATS, n_rev, n))
-        self.pst[0] = -np.inf
-        self.pst[P_MIN] = np.inf
-        self.pst[P_HMIN] = np.inf
-        self.in_episode = np.zeros(n, dtype=np.int64)
-        self.episode_max = np.zeros((2, n))
         self.counters = np.zeros(N_COUNTERS)
-        self.counters[C_T] = self.t0
         self.counters[C_H] = tolerance.h_first
-        self.counters[C_TOUT] = 1.0   # index of the next output time t0 + k T / samples
-        self.jac = np.zeros((ny, ny))
-        self.wmat = np.zeros((ny, ny))
-        self.piv = np.zeros(ny, dtype=np.int64)
-        self.vec = np.zeros((12, ny))
-        self.pscr = np.zeros((3, n))
+        self.counters[C_TOUT] = 1.0   # index of the next output time t_origin + k dt_out
+        self.linalg = (np.zeros((ny, ny)), np.zeros((ny, ny)), np.zeros(ny, dtype=np.int64),
+                       np.zeros((N_VEC, ny)))
         self.scale = state_scales(system)
         self.wall = 0.0
-        # record the initial point (and the initial contact state: a loaded pivot is not a closure)
-        system.rhs(self.t0, self.y)
-        blk = system.block
-        self.in_episode[:] = (blk.pivot_f > 0).astype(np.int64) * 2   # 2: loaded, not a closure
-        self.rec_t[0] = self.t0
-        self.rec_y[0] = self.y
-        self.rec_piv[0] = blk.pivot_f
-        self.rec_hmin[0] = blk.film.out[:, 5]
-        self.rec_ff[0] = blk.force[:2]
+        self.status = STATUS_RUNNING
+        self.message = ""
+
+    def _start(self, t0: float, pivot_loads: np.ndarray) -> None:
+        """Loop state at the start time t0 [s], record 0 written: a pivot loaded at the start is
+        not a closure (episode state EPISODE_LOADED)."""
+        self.counters[C_T] = t0
+        self.stats.pads.episode[:] = (pivot_loads > 0).astype(np.int64) * EPISODE_LOADED
         self.counters[C_NREC] = 1
 
+    # ---- state ----------------------------------------------------------------------------------
     @property
     def t(self) -> float:
         return float(self.counters[C_T])
 
     @property
+    def jac(self) -> np.ndarray:
+        return self.linalg[0]
+
+    def solver_stats(self) -> dict:
+        """Counters of the run so far (plain types): steps, rejected, rhs_evaluations, jacobians,
+        wall_s, t_end_s."""
+        c = self.counters
+        return {"steps": int(c[C_STEPS]), "rejected": int(c[C_REJECT]),
+                "rhs_evaluations": int(c[C_FEV]), "jacobians": int(c[C_JAC]),
+                "wall_s": self.wall, "t_end_s": float(c[C_T])}
+
+    # ---- stepping -------------------------------------------------------------------------------
+    def _end(self, t_end: float) -> float:
+        return float(t_end)
+
+    def _control(self, t_end: float) -> np.ndarray:
+        raise NotImplementedError
+
+    def advance(self, t_end: float) -> int:
+        """Integrate to t_end [s]; returns the RUN_* code of `integrate.rosenbrock`."""
+        t_end = self._end(t_end)
+        control = self._control(t_end)
+        assert control.shape == (CTL_SIZE,)
+        w0 = time.perf_counter()
+        code = int(rosenbrock(self.problem, self.y, t_end, control, self.scale, self.counters,
+                              self.linalg))
+        self.wall += time.perf_counter() - w0
+        if code != RUN_DONE:
+            self.status, self.message = STATUS_STOPPED, RUN_MESSAGES.get(code, f"code {code}")
+        return code
+
+    # ---- results --------------------------------------------------------------------------------
+    def _metadata(self) -> dict:
+        return {}
+
+    def _result(self, meta: dict, recs: dict):
+        raise NotImplementedError
+
+    def result(self, status: str, message: str, extra: dict | None = None):
+        """Everything recorded so far as the subclass's result object (copies); status one of
+        results.STATUSES (the old names "ok" / "failed" are accepted)."""
+        meta = {"kind": self.kind, "software_version": software_version(),
+                "input": self.system.to_dict(), "tolerance": self.tolerance.to_dict(),
+                "method": METHOD, **self._metadata(), "status": normalize_status(status),
+                "message": message, "solver": self.solver_stats()}
+        if extra:
+            meta.update(extra)
+        nrec = int(self.counters[C_NREC])
+        recs = {f: getattr(self.records, f)[:nrec].copy() for f in self.records._fields}
+        return self._result(meta, recs)
+
+    def _reason(self, code: int) -> str:
+        raise NotImplementedError
+
+    def failure(self, code: int) -> SimulationError:
+        """SimulationError naming where and when the run stopped, with the partial result."""
+        reason = self._reason(code)
+        msg = f"{reason}; results up to that time are kept in .partial"
+        self.status, self.message = STATUS_STOPPED, reason
+        return SimulationError(msg, partial=self.result(STATUS_STOPPED, msg), reason=reason)
+
+    # ---- checkpoints ----------------------------------------------------------------------------
+    def _run_identity(self) -> dict:
+        """Values a checkpoint must share with this run (JSON types)."""
+        return {}
+
+    def _stats_tail(self) -> dict:
+        """Statistics the result does not carry but a continuation needs (JSON types)."""
+        return {}
+
+    def resume_state(self) -> dict:
+        """Internal state needed to continue exactly (JSON types)."""
+        pads = self.stats.pads
+        return {"counters": self.counters.tolist(), "in_episode": pads.episode.tolist(),
+                "episode_max": pads.episode_max.tolist(), **self._run_identity(),
+                **self._stats_tail(), "wall_s": self.wall, "n_y": int(self.y.size)}
+
+    def _restore_stats(self, ck, state: dict) -> None:
+        raise NotImplementedError
+
+    def restore(self, path) -> None:
+        """Continue from a checkpoint: a result with `resume_state()` in metadata["resume"],
+        written during the same run (same system, state size and run identity)."""
+        ck = self.result_type.load(path)
+        st = ck.metadata.get("resume")
+        same = st is not None and st["n_y"] == self.y.size and all(
+            k in st and abs(st[k] - v) <= 1e-12 * max(1.0, abs(v))
+            for k, v in self._run_identity().items())
+        if not same:
+            names = ", ".join(["state size", *self._run_identity()])
+            raise InputError("checkpoint", os.fspath(path),
+                             f"a checkpoint of the same {self.kind} run ({names})")
+        n = ck.t.shape[0]
+        for f in self.records._fields:
+            getattr(self.records, f)[:n] = getattr(ck, f)
+        self._restore_stats(ck, st)
+        self.counters[:] = st["counters"]
+        self.stats.pads.episode[:] = st["in_episode"]
+        self.stats.pads.episode_max[:] = st["episode_max"]
+        self.wall = float(st["wall_s"])
+        self.y = ck.state[-1].copy()
+        self.system.rhs(self.t, self.y)
+
+
+# ---- bearing-only system ----------------------------------------------------------------------
+class BearingIntegrator(Integrator):
+    """One integration of a `system.BearingSystem` (advance in chunks).
+
+    BearingIntegrator(system, y0, t0=0.0, tolerance=Tolerance(), samples_per_rev=360,
+    max_revolutions=50). `advance(t_end)` -> RUN_* code; `result(status, message)` ->
+    TransientResult of everything so far; statistics per revolution of period T = 2 pi / Omega
+    from t0, records at t0 + k T / samples_per_rev.
+    """
+
+    kind = "bearing-orbit"
+    result_type = TransientResult
+
+    def __init__(self, system, y0, t0: float = 0.0, tolerance: Tolerance = Tolerance(),
+                 samples_per_rev: int = 360, max_revolutions: int = 50):
+        if not (isinstance(samples_per_rev, int) and 4 <= samples_per_rev <= 100000):
+            raise InputError("samples_per_rev", samples_per_rev, "an integer in [4, 100000]")
+        super().__init__(system, y0, tolerance)
+        self.samples = samples_per_rev
+        self.T = 2.0 * math.pi / system.speed
+        self.t0 = float(t0)
+        n = system.layout.n_pads
+        n_rev = int(max_revolutions)
+        self.stats = bearing_stats(self.t0, self.T, n_rev, n)
+        self.records = records(BearingRecords, n_rev * samples_per_rev + 1,
+                               state=system.layout.size, pivot_load=n, h_min=n, film_force=2)
+        self.problem = bearing_problem(system, self.stats, self.records)
+        # record the initial point
+        system.rhs(self.t0, self.y)
+        blk = system.block
+        rec = self.records
+        rec.t[0] = self.t0
+        rec.state[0] = self.y
+        rec.pivot_load[0] = blk.pivot_f
+        rec.h_min[0] = blk.film.out[:, OUT_HMIN]
+        rec.film_force[0] = blk.force[[FORCE_FX, FORCE_FY]]
+        self._start(self.t0, blk.pivot_f)
+
+    @property
     def revolutions_done(self) -> int:
         return int(math.floor((self.t - self.t0) / self.T + 1e-9))
 
-    def advance(self, t_end: float) -> int:
-        """Integrate to t_end [s]; returns the RUN_* code of `integrate.ode23s_bearing`."""
+    def _control(self, t_end: float) -> np.ndarray:
         tol = self.tolerance
-        s = self.system
-        w0 = time.perf_counter()
-        code = ode23s_bearing(self.y, float(t_end), tol.rtol, self.scale,
-                              tol.h_max_fraction * self.T, tol.h_min, self.T / self.samples,
-                              self.rec_t, self.rec_y, self.rec_piv, self.rec_hmin, self.rec_ff,
-                              self.t0, self.T, self.jst, self.pst, self.in_episode,
-                              self.episode_max, self.counters, self.jac, self.wmat, self.piv,
-                              self.vec, self.pscr, *s.kernel_args())
-        self.wall += time.perf_counter() - w0
-        return int(code)
+        return np.array([tol.rtol, tol.h_max_fraction * self.T, tol.h_min, self.T / self.samples,
+                         self.t0, 1e-12 * self.T])
 
-    def result(self, status: str, message: str, extra: dict | None = None) -> TransientResult:
-        """Everything recorded so far as a TransientResult (copies)."""
-        nrec = int(self.counters[C_NREC])
-        n_rev = max(1, min(self.revolutions_done, self.jst.shape[0]))
-        c = self.counters
-        meta = {
-            "kind": "bearing-orbit", "software_version": software_version(),
-            "input": self.system.to_dict(), "tolerance": self.tolerance.to_dict(),
-            "method": "ode23s (Rosenbrock 2(3), L-stable, error control)",
-            "samples_per_rev": self.samples, "revolution_period_s": self.T,
-            "clearance_m": self.system.block.clearance, "t0_s": self.t0,
-            "status": status, "message": message,
-            "solver": {"steps": int(c[C_STEPS]), "rejected": int(c[C_REJECT]),
-                       "rhs_evaluations": int(c[C_FEV]), "jacobians": int(c[C_JAC]),
-                       "wall_s": self.wall, "t_end_s": float(c[C_T])},
-        }
-        if extra:
-            meta.update(extra)
-        return TransientResult(
-            t=self.rec_t[:nrec].copy(), state=self.rec_y[:nrec].copy(),
-            pivot_load=self.rec_piv[:nrec].copy(), h_min=self.rec_hmin[:nrec].copy(),
-            film_force=self.rec_ff[:nrec].copy(),
-            rev_start=self.t0 + self.T * np.arange(n_rev), rev_journal=self.jst[:n_rev].copy(),
-            rev_pads=self.pst[:, :n_rev].copy(), state_names=self.system.layout.names(),
-            metadata=meta)
+    def _metadata(self) -> dict:
+        return {"samples_per_rev": self.samples, "revolution_period_s": self.T,
+                "clearance_m": self.system.block.clearance, "t0_s": self.t0}
 
-    def failure(self, code: int) -> SimulationError:
-        """SimulationError naming bearing, pad, time and h_min, with the partial result."""
+    def _n_rev_result(self) -> int:
+        return max(1, min(self.revolutions_done, self.stats.journal.shape[0]))
+
+    def _result(self, meta: dict, recs: dict) -> TransientResult:
+        n_rev = self._n_rev_result()
+        return TransientResult(**recs, rev_start=self.t0 + self.T * np.arange(n_rev),
+                               rev_journal=self.stats.journal[:n_rev].copy(),
+                               rev_pads=self.stats.pads.pads[:, :n_rev].copy(),
+                               state_names=self.system.layout.names(), metadata=meta)
+
+    def _reason(self, code: int) -> str:
         c = self.counters
         pad = int(c[C_FAIL_PAD])
-        name = self.system.bearing.name
         if code == RUN_CONTACT:
             hm = c[C_FAIL_HMIN]
             if pad < 0:
@@ -164,10 +286,32 @@ class BearingIntegrator:
                 where = f"pad {pad}: film contact (h <= 0), non-finite film thickness"
         else:
             where = RUN_MESSAGES.get(code, f"code {code}")
-        reason = (f"bearing {name!r} {where} at t = {c[C_T]:.6g} s "
-                  f"(revolution {self.revolutions_done + 1})")
-        msg = f"{reason}; results up to that time are kept in .partial"
-        return SimulationError(msg, partial=self.result("failed", msg), reason=reason)
+        return (f"bearing {self.system.bearing.name!r} {where} at t = {c[C_T]:.6g} s "
+                f"(revolution {self.revolutions_done + 1})")
+
+    def _run_identity(self) -> dict:
+        return {"t0_s": self.t0, "revolution_period_s": self.T,
+                "samples_per_rev": self.samples}
+
+    def _stats_tail(self) -> dict:
+        # the result keeps the complete revolutions; the last step may have opened the next one
+        first = self._n_rev_result()
+        last = min(self.revolutions_done + 1, self.stats.journal.shape[0])
+        return {"open_revolutions": {
+            "first": first, "journal": self.stats.journal[first:last].tolist(),
+            "pads": self.stats.pads.pads[:, first:last].tolist()}}
+
+    def _restore_stats(self, ck, state: dict) -> None:
+        nr = ck.rev_start.shape[0]
+        self.stats.journal[:nr] = ck.rev_journal
+        self.stats.pads.pads[:, :nr] = ck.rev_pads
+        tail = state["open_revolutions"]
+        first = int(tail["first"])
+        j = np.array(tail["journal"], dtype=float).reshape(-1, self.stats.journal.shape[1])
+        pads = self.stats.pads.pads
+        pads[:, first:first + j.shape[0]] = np.array(tail["pads"], dtype=float).reshape(
+            N_PAD_STATS, j.shape[0], pads.shape[2])
+        self.stats.journal[first:first + j.shape[0]] = j
 
 
 def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
@@ -200,7 +344,7 @@ def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
             code = integ.advance(t0 + (i + 1) * integ.T)
             if code != RUN_DONE:
                 raise integ.failure(code)
-            partial = integ.result("running", "")
+            partial = integ.result(STATUS_RUNNING, "")
             change = periodicity(partial, samples_per_rev)
             changes.append(change)
             if bar is not None:
@@ -216,56 +360,41 @@ def run_orbit(system, y0, *, revolutions: int = 50, min_revolutions: int = 4,
     msg = (f"periodic after {integ.revolutions_done} revolutions (change {changes[-1]:.2e} of C_b)"
            if periodic else f"not periodic after {integ.revolutions_done} revolutions "
            f"(last change {changes[-1]:.2e} of C_b > {periodic_tol})")
-    return integ.result("ok", msg, {"periodic": periodic, "periodicity": changes[-1],
-                                    "periodicity_history": changes,
-                                    "revolutions": integ.revolutions_done,
-                                    "periodic_tol": periodic_tol})
+    integ.status, integ.message = STATUS_FINISHED, msg
+    return integ.result(STATUS_FINISHED, msg, {"periodic": periodic, "periodicity": changes[-1],
+                                               "periodicity_history": changes,
+                                               "revolutions": integ.revolutions_done,
+                                               "periodic_tol": periodic_tol})
 
 
-# ---- machine runs -----------------------------------------------------------------------------
+# ---- machine system ---------------------------------------------------------------------------
 def machine_scales(system) -> np.ndarray:
-    """Characteristic magnitudes s_i of the machine state: positions C (the smallest set
-    clearance; modal coordinates scaled by 1 / max |Phi| of the journal rows, so that C of journal
-    motion is one unit), tilts C / (R + t), velocities those times the top speed."""
-    from tpjb.nonlinear.machine_system import MP_OMEGA0, MP_OMEGA1
-
-    lay = system.layout
-    C = min(b.clearance for b in system.blocks)
-    w = max(system.mp[MP_OMEGA0], system.mp[MP_OMEGA1])
-    m, ns = lay.n_modes, lay.n_support
-    s = np.empty(lay.size)
-    phimax = np.max(np.abs(system.phij), axis=(0, 1))
-    s[:m] = C / np.maximum(phimax, 1e-12)
-    s[m:2 * m] = s[:m] * w
-    s[2 * m:2 * m + ns] = C
-    s[2 * m + ns:2 * m + 2 * ns] = C * w
-    for blk, off, n in zip(system.blocks, lay.pad_offsets, lay.pad_counts):
-        c = blk.clearance
-        arm = blk.film.arm
-        s[off:off + 4 * n].reshape(n, 4)[:] = [c, c / arm, c * w, c / arm * w]
-    return s
+    """Characteristic magnitudes s_i of the machine state (`MachineSystem.state_scales`)."""
+    return system.state_scales()
 
 
-class MachineIntegrator:
-    """Buffers and state of one integration of a `machine_system.MachineSystem` (chunks).
+class MachineIntegrator(Integrator):
+    """One integration of a `machine_system.MachineSystem` over [0, t_end] (chunks).
 
-    MachineIntegrator(system, y0, t_end, tolerance=Tolerance(rtol=1e-4), dt_out=None,
+    MachineIntegrator(system, y0, t_end, tolerance=Tolerance(), dt_out=None,
     max_records=200000). dt_out default: 1/32 of the top-speed period. `advance(t)` -> RUN_*;
-    `result(status, message)` -> MachineResult; `state()` / `restore(state)` for checkpoints.
+    `result(status, message)` -> MachineResult; `resume_state()` / `restore(path)` checkpoints.
     """
+
+    kind = "machine"
+    result_type = MachineResult
 
     def __init__(self, system, y0, t_end: float, tolerance: Tolerance = Tolerance(),
                  dt_out: float | None = None, max_records: int = 200000):
         from tpjb.nonlinear.machine_system import MP_OMEGA0, MP_OMEGA1, speed_at
 
         ny = system.layout.size
-        y0 = np.array(y0, dtype=float)
-        if y0.shape != (ny,) or not np.all(np.isfinite(y0)):
-            raise InputError("y0", y0.shape, f"a finite state of shape ({ny},)")
+        y0a = np.asarray(y0, dtype=float)
+        if y0a.shape != (ny,) or not np.all(np.isfinite(y0a)):
+            raise InputError("y0", y0a.shape, f"a finite state of shape ({ny},)")
         if not (math.isfinite(t_end) and t_end > 0):
             raise InputError("t_end", t_end, "a finite end time > 0 s")
-        self.system = system
-        self.tolerance = tolerance
+        super().__init__(system, y0, tolerance)
         w_top = max(system.mp[MP_OMEGA0], system.mp[MP_OMEGA1])
         self.T_top = 2 * math.pi / w_top
         self.dt_out = self.T_top / 32 if dt_out is None else float(dt_out)
@@ -274,133 +403,54 @@ class MachineIntegrator:
         n_rec = min(int(self.t_end / self.dt_out) + 2, max_records)
         npad = sum(system.layout.pad_counts)
         nb = len(system.blocks)
-        self.y = y0
-        self.rec_t = np.zeros(n_rec)
-        self.rec_w = np.zeros(n_rec)
-        self.rec_y = np.zeros((n_rec, ny))
-        self.rec_piv = np.zeros((n_rec, npad))
-        self.rec_hmin = np.zeros((n_rec, npad))
-        self.rec_ff = np.zeros((n_rec, 2 * nb))
-        self.rev_speed = np.zeros(n_rev)
-        self.rev_time = np.full(n_rev, -1.0)
-        self.mjst = np.zeros((n_rev, nb, 9))
-        self.mjst[:, :, [0, 2, 4, 6, 8]] = -np.inf
-        self.mjst[:, :, [1, 3, 5, 7]] = np.inf
-        self.pst = np.zeros((N_PAD_STATS, n_rev, npad))
-        self.pst[0] = -np.inf
-        self.pst[P_MIN] = np.inf
-        self.pst[P_HMIN] = np.inf
-        self.in_episode = np.zeros(npad, dtype=np.int64)
-        self.episode_max = np.zeros((2, npad))
-        self.counters = np.zeros(N_COUNTERS)
-        self.counters[C_H] = tolerance.h_first
-        self.counters[C_TOUT] = 1.0
-        self.jac = np.zeros((ny, ny))
-        self.wmat = np.zeros((ny, ny))
-        self.piv = np.zeros(ny, dtype=np.int64)
-        self.vec = np.zeros((12, ny))
-        self.scale = machine_scales(system)
-        self.wall = 0.0
+        self.stats = machine_stats(n_rev, nb, npad)
+        self.records = records(MachineRecords, n_rec, state=ny, pivot_load=npad, h_min=npad,
+                               film_force=2 * nb)
+        self.problem = machine_problem(system, self.stats, self.records)
+        # record the initial point
         system.rhs(0.0, self.y)
         piv0 = np.concatenate([b.pivot_f for b in system.blocks])
-        self.in_episode[:] = (piv0 > 0).astype(np.int64) * 2
-        self.rec_t[0] = 0.0
-        self.rec_w[0] = speed_at(0.0, system.mp)[0]
-        self.rec_y[0] = self.y
-        self.rec_piv[0] = piv0
-        self.rec_hmin[0] = np.concatenate([b.film.out[:, 5] for b in system.blocks])
-        self.rec_ff[0] = np.concatenate([b.force[:2] for b in system.blocks])
-        self.counters[C_NREC] = 1
+        rec = self.records
+        rec.t[0] = 0.0
+        rec.speed[0] = speed_at(0.0, system.mp)[0]
+        rec.state[0] = self.y
+        rec.pivot_load[0] = piv0
+        rec.h_min[0] = np.concatenate([b.film.out[:, OUT_HMIN] for b in system.blocks])
+        rec.film_force[0] = np.concatenate([b.force[[FORCE_FX, FORCE_FY]] for b in system.blocks])
+        self._start(0.0, piv0)
 
-    @property
-    def t(self) -> float:
-        return float(self.counters[C_T])
+    def _end(self, t_end: float) -> float:
+        return float(min(t_end, self.t_end))
 
-    def advance(self, t_stop: float) -> int:
-        s = self.system
+    def _control(self, t_end: float) -> np.ndarray:
         tol = self.tolerance
-        w0 = time.perf_counter()
-        code = ode23s_machine(self.y, float(min(t_stop, self.t_end)), tol.rtol, self.scale,
-                              tol.h_max_fraction * self.T_top, tol.h_min, self.dt_out, 0.0,
-                              self.rec_t, self.rec_w, self.rec_y, self.rec_piv, self.rec_hmin,
-                              self.rec_ff, self.rev_speed, self.rev_time, self.mjst, self.pst,
-                              self.in_episode, self.episode_max, self.counters, self.jac,
-                              self.wmat, self.piv, self.vec, *s.kernel_args(),
-                              *s.jacobian_args()[-4:])
-        self.wall += time.perf_counter() - w0
-        return int(code)
+        return np.array([tol.rtol, tol.h_max_fraction * self.T_top, tol.h_min, self.dt_out, 0.0,
+                         1e-13 * max(t_end, 1e-3)])
 
-    def result(self, status: str, message: str, extra: dict | None = None):
-        from tpjb.nonlinear.results import MachineResult
-
-        nrec = int(self.counters[C_NREC])
-        n_rev = int(np.sum(self.rev_time >= 0))
-        c = self.counters
+    def _metadata(self) -> dict:
         s = self.system
-        meta = {"kind": "machine", "software_version": software_version(),
-                "input": s.to_dict(), "tolerance": self.tolerance.to_dict(),
-                "method": "ode23s (Rosenbrock 2(3), L-stable, error control)",
-                "bearings": [b.bearing.name for b in s.blocks],
+        return {"bearings": [b.bearing.name for b in s.blocks],
                 "pad_counts": list(s.layout.pad_counts),
-                "clearances_m": [b.clearance for b in s.blocks], "dt_out_s": self.dt_out,
-                "status": status, "message": message,
-                "solver": {"steps": int(c[C_STEPS]), "rejected": int(c[C_REJECT]),
-                           "rhs_evaluations": int(c[C_FEV]), "jacobians": int(c[C_JAC]),
-                           "wall_s": self.wall, "t_end_s": float(c[C_T])}}
-        if extra:
-            meta.update(extra)
-        states = self.rec_y[:nrec]
+                "clearances_m": [b.clearance for b in s.blocks], "dt_out_s": self.dt_out}
+
+    def _result(self, meta: dict, recs: dict) -> MachineResult:
+        s = self.system
+        st = self.stats
+        n_rev = int(np.sum(st.rev_time >= 0))
+        states = recs["state"]
         m, ns = s.layout.n_modes, s.layout.n_support
         jr = (np.einsum("brm,km->kbr", s.phij, states[:, :m])
               - np.einsum("brs,ks->kbr", s.hmat, states[:, 2 * m:2 * m + ns]))
-        return MachineResult(t=self.rec_t[:nrec].copy(), speed=self.rec_w[:nrec].copy(),
-                             state=states.copy(), journal=jr.reshape(nrec, -1),
-                             pivot_load=self.rec_piv[:nrec].copy(),
-                             h_min=self.rec_hmin[:nrec].copy(), film_force=self.rec_ff[:nrec].copy(),
-                             rev_time=self.rev_time[:n_rev].copy(),
-                             rev_speed=self.rev_speed[:n_rev].copy(),
-                             rev_journal=self.mjst[:n_rev].copy(),
-                             rev_pads=self.pst[:, :n_rev].copy(), metadata=meta)
+        return MachineResult(**recs, journal=jr.reshape(states.shape[0], -1),
+                             rev_time=st.rev_time[:n_rev].copy(),
+                             rev_speed=st.rev_speed[:n_rev].copy(),
+                             rev_journal=st.journal[:n_rev].copy(),
+                             rev_pads=st.pads.pads[:, :n_rev].copy(), metadata=meta)
 
-    def resume_state(self) -> dict:
-        """Internal state needed to continue exactly (JSON types)."""
-        return {"counters": self.counters.tolist(), "in_episode": self.in_episode.tolist(),
-                "episode_max": self.episode_max.tolist(), "t_end_s": self.t_end,
-                "dt_out_s": self.dt_out, "wall_s": self.wall, "n_y": int(self.y.size)}
-
-    def restore(self, path) -> None:
-        """Continue from a checkpoint written by `run_machine` (same system and run)."""
-        from tpjb.nonlinear.results import MachineResult
-
-        ck = MachineResult.load(path)
-        st = ck.metadata.get("resume")
-        if (st is None or st["n_y"] != self.y.size or abs(st["t_end_s"] - self.t_end) > 1e-12
-                or abs(st["dt_out_s"] - self.dt_out) > 1e-15):
-            raise InputError("checkpoint", os.fspath(path),
-                             "a checkpoint of the same machine run (state size, t_end, dt_out)")
-        n = ck.t.shape[0]
-        nr = ck.rev_time.shape[0]
-        self.rec_t[:n] = ck.t
-        self.rec_w[:n] = ck.speed
-        self.rec_y[:n] = ck.state
-        self.rec_piv[:n] = ck.pivot_load
-        self.rec_hmin[:n] = ck.h_min
-        self.rec_ff[:n] = ck.film_force
-        self.rev_time[:nr] = ck.rev_time
-        self.rev_speed[:nr] = ck.rev_speed
-        self.mjst[:nr] = ck.rev_journal
-        self.pst[:, :nr] = ck.rev_pads
-        self.counters[:] = st["counters"]
-        self.in_episode[:] = st["in_episode"]
-        self.episode_max[:] = st["episode_max"]
-        self.wall = float(st["wall_s"])
-        self.y = ck.state[-1].copy()
-        self.system.rhs(self.t, self.y)
-
-    def failure(self, code: int) -> SimulationError:
+    def _reason(self, code: int) -> str:
         c = self.counters
         code_pad = int(c[C_FAIL_PAD])
-        b, pad = divmod(code_pad, 1000) if code_pad >= 0 else (-1, -1)
+        b, pad = divmod(code_pad, CONTACT_BEARING_STRIDE) if code_pad >= 0 else (-1, -1)
         names = [blk.bearing.name for blk in self.system.blocks]
         if code == RUN_CONTACT and b >= 0:
             from tpjb.nonlinear.machine_system import speed_at
@@ -414,9 +464,18 @@ class MachineIntegrator:
             where = "non-finite (NaN) state in a stage (no film contact located)"
         else:
             where = RUN_MESSAGES.get(code, f"code {code}")
-        reason = f"{where} at t = {c[C_T]:.6g} s"
-        msg = f"{reason}; results up to that time are kept in .partial"
-        return SimulationError(msg, partial=self.result("failed", msg), reason=reason)
+        return f"{where} at t = {c[C_T]:.6g} s"
+
+    def _run_identity(self) -> dict:
+        return {"t_end_s": self.t_end, "dt_out_s": self.dt_out}
+
+    def _restore_stats(self, ck, state: dict) -> None:
+        nr = ck.rev_time.shape[0]   # every revolution reached so far (rev_time >= 0)
+        st = self.stats
+        st.rev_time[:nr] = ck.rev_time
+        st.rev_speed[:nr] = ck.rev_speed
+        st.journal[:nr] = ck.rev_journal
+        st.pads.pads[:, :nr] = ck.rev_pads
 
 
 def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
@@ -458,7 +517,7 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
                     err.partial.save(checkpoint)
                 raise err
             if checkpoint:
-                integ.result("running", f"checkpoint at t = {integ.t:.6g} s",
+                integ.result(STATUS_RUNNING, f"checkpoint at t = {integ.t:.6g} s",
                              {"resume": integ.resume_state()}).save(checkpoint)
             if bar is not None:
                 w = speed_at(integ.t, system.mp)[0] * 30 / math.pi
@@ -467,4 +526,6 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
     finally:
         if bar is not None:
             bar.close()
-    return integ.result("ok", f"reached t = {integ.t:.6g} s")
+    msg = f"reached t = {integ.t:.6g} s"
+    integ.status, integ.message = STATUS_FINISHED, msg
+    return integ.result(STATUS_FINISHED, msg)

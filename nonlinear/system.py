@@ -73,8 +73,16 @@ State vector y (float64[4 + 4 n]), layout ``BearingLayout``:
 
 so that y[4:] viewed as (n, 4) is exactly the `pads` array of `film.bearing_film`.
 
-Kernels (numba, cache=True): ``bearing_forces``, ``pad_derivatives``, ``bearing_rhs`` (the system
-right-hand side, writing dy).
+Kernels (numba, cache=True): ``bearing_forces``, ``pad_derivatives`` (one block, flat arrays),
+``bearing_rhs`` (the system right-hand side, writing dy), ``bearing_time_derivative``,
+``bearing_jacobian``. The system kernels take the block packed in two plain tuples (cheap to pass
+from Python, cacheable), unpacked by position at the top of each kernel:
+
+    blk = (bp float64[BP_SIZE], bi int64[4], stations3, cosphi (n,), sinphi (n,))
+    wk  = (p2, active2, work, out2 (n, OUT_SIZE): film work arrays, pivot_f (n,), force (4,))
+
+(`BearingBlock.kernel_args`, `BearingBlock.kernel_work`); entries of force are FORCE_*, of a
+journal state JOURNAL_*, columns of a pad row PAD_*.
 Python: ``BearingSystem`` (set-up from a `Bearing`), ``BearingSystem.rhs(t, y)`` for scipy.
 """
 
@@ -106,6 +114,23 @@ BI_LAW, BI_TRANS_LOCK, BI_TILT_LOCK, BI_PERIODIC = range(4)
 SP_MASS, SP_WX, SP_WY, SP_FU, SP_PSI0, SP_SPEED, SP_PAD_G = range(7)
 SP_SIZE = 7
 JOURNAL = 4  # journal states x, y, vx, vy
+# Entries of a journal state (x, y, vx, vy) [m, m/s], of the block force (F_x, F_y of the film on
+# the journal, H_x, H_y of the pads on the housing) [N], and columns of a pad state row.
+JOURNAL_X, JOURNAL_Y, JOURNAL_VX, JOURNAL_VY = range(4)
+FORCE_FX, FORCE_FY, FORCE_HX, FORCE_HY = range(4)
+N_FORCE = 4
+PAD_XI, PAD_DELTA, PAD_XIDOT, PAD_DELTADOT = range(4)
+PAD_STATES = 4
+# positions in the packed block tuples blk (`BearingBlock.kernel_args`) and wk (`kernel_work`)
+BLK_BP, BLK_BI, BLK_STATIONS, BLK_COSPHI, BLK_SINPHI = range(5)
+W_P2, W_ACTIVE, W_WORK, W_OUT, W_PIVOT_F, W_FORCE = range(6)
+# rows of the bearing Jacobian's per-pad scratch pscr (3, n): base film force, column step
+PS_FX, PS_FY, PS_STEP = range(3)
+# Forward-difference Jacobians: step h_i = sqrt(eps) max(|y_i|, s_i), s_i = FD_FLOOR_POSITION for
+# positions [m, rad] and FD_FLOOR_VELOCITY for velocities [m/s, rad/s]; FD_EPS = 2^-26.
+FD_EPS = 1.4901161193847656e-08
+FD_FLOOR_POSITION = 1e-6
+FD_FLOOR_VELOCITY = 1e-3
 
 
 # ------------------------------------------------------------------------------------------------
@@ -187,17 +212,21 @@ def pad_derivatives(bp, bi, cosphi, sinphi, pads, out2, ahx, ahy, dpads):
 
 
 @njit(cache=True)
-def bearing_rhs(t, y, dy, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, work, out2,
-                pivot_f, force):
+def bearing_rhs(t, y, dy, sp, blk, wk):
     """dy = f(t, y) of the bearing-only system (module docstring). Returns the film status.
 
     y, dy float64[4 + 4n]; sp float64[SP_SIZE] (SP_* indices: journal mass [kg], static load
     W_x, W_y [N], rotating-load amplitude F_u [N], its phase psi_0 [rad] at t = 0, speed [rad/s],
-    pad gravity g_p [m/s^2]); the other arrays as in `bearing_forces`. On a film contact (h <= 0) dy is filled with NaN.
+    pad gravity g_p [m/s^2]); blk = (bp, bi, stations3, cosphi, sinphi) the block parameters
+    (`BearingBlock.kernel_args`), wk = (p2, active2, work, out2, pivot_f, force) its work arrays
+    and outputs (`BearingBlock.kernel_work`), as in `bearing_forces`. On a film contact (h <= 0)
+    dy is filled with NaN.
     """
+    bp, bi, stations3, cosphi, sinphi = blk
+    p2, active2, work, out2, pivot_f, force = wk
     n = pivot_f.shape[0]
-    pads = y[JOURNAL:].reshape((n, 4))
-    dpads = dy[JOURNAL:].reshape((n, 4))
+    pads = y[JOURNAL:].reshape((n, PAD_STATES))
+    dpads = dy[JOURNAL:].reshape((n, PAD_STATES))
     speed = sp[SP_SPEED]
     status = bearing_forces(bp, bi, stations3, cosphi, sinphi, speed, y[:JOURNAL], pads, p2,
                             active2, work, out2, pivot_f, force)
@@ -207,10 +236,10 @@ def bearing_rhs(t, y, dy, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, wo
         return status
     psi = bp[BP_ROT] * speed * t + sp[SP_PSI0]
     m = sp[SP_MASS]
-    dy[0] = y[2]
-    dy[1] = y[3]
-    dy[2] = (force[0] + sp[SP_WX] + sp[SP_FU] * math.cos(psi)) / m
-    dy[3] = (force[1] + sp[SP_WY] + sp[SP_FU] * math.sin(psi)) / m
+    dy[JOURNAL_X] = y[JOURNAL_VX]
+    dy[JOURNAL_Y] = y[JOURNAL_VY]
+    dy[JOURNAL_VX] = (force[FORCE_FX] + sp[SP_WX] + sp[SP_FU] * math.cos(psi)) / m
+    dy[JOURNAL_VY] = (force[FORCE_FY] + sp[SP_WY] + sp[SP_FU] * math.sin(psi)) / m
     pad_derivatives(bp, bi, cosphi, sinphi, pads, out2, 0.0, sp[SP_PAD_G], dpads)
     return status
 
@@ -258,13 +287,18 @@ class BearingBlock:
         self.clearance = bearing.set_clearance
 
     def kernel_args(self) -> tuple:
-        """(bp, bi, stations3, cosphi, sinphi) for the compiled kernels."""
+        """(bp, bi, stations3, cosphi, sinphi): the block parameters of the compiled kernels."""
         return self.bp, self.bi, self.film.stations, self.cosphi, self.sinphi
 
     def work_args(self) -> tuple:
         """(p2, active2, work, out2) film work arrays."""
         f = self.film
         return f.pressure, f.active, f.work, f.out
+
+    def kernel_work(self) -> tuple:
+        """(p2, active2, work, out2, pivot_f, force): film work arrays and the block outputs, the
+        work tuple of the packed kernels (`bearing_rhs`, `machine_system.machine_rhs`)."""
+        return (*self.work_args(), self.pivot_f, self.force)
 
     def reset(self) -> None:
         """Forget the film's warm-start active sets."""
@@ -335,12 +369,22 @@ class BearingSystem:
         self.layout = BearingLayout(bearing.n_pads)
         self.sp = np.array([self.journal_mass, w[0], w[1], self.rotating_load,
                             self.rotating_phase, self.speed, self.pad_gravity])
+        self._args = self.kernel_args()
 
     def kernel_args(self) -> tuple:
-        """Arguments of `bearing_rhs` after (t, y, dy)."""
-        b = self.block
-        return (self.sp, b.bp, b.bi, b.film.stations, b.cosphi, b.sinphi, *b.work_args(),
-                b.pivot_f, b.force)
+        """Arguments of `bearing_rhs` after (t, y, dy): (sp, block parameters, block work)."""
+        return self.sp, self.block.kernel_args(), self.block.kernel_work()
+
+    def state_scales(self) -> np.ndarray:
+        """Characteristic magnitudes s_i (n_y,) of the state: C_b [m] for x, y, xi; C_b / (R + t)
+        [rad] for tilts; those times Omega for the velocities (error-control weights)."""
+        c = self.block.clearance
+        arm = self.block.film.arm
+        w = self.speed
+        s = np.empty(self.layout.size)
+        s[:JOURNAL] = [c, c, c * w, c * w]
+        self.layout.pads(s)[:] = [c, c / arm, c * w, c / arm * w]
+        return s
 
     def with_loads(self, speed: float | None = None, rotating_load: float | None = None,
                    cells: int | None = None):
@@ -352,13 +396,13 @@ class BearingSystem:
                              self.pad_gravity)
 
     def rhs_into(self, t: float, y: np.ndarray, dy: np.ndarray) -> int:
-        return bearing_rhs(float(t), y, dy, *self.kernel_args())
+        return bearing_rhs(float(t), y, dy, *self._args)
 
     def rhs(self, t: float, y) -> np.ndarray:
         """dy/dt as a new array (scipy `solve_ivp` signature); NaN on film contact."""
         y = np.ascontiguousarray(y, dtype=float)
         dy = np.empty_like(y)
-        bearing_rhs(float(t), y, dy, *self.kernel_args())
+        bearing_rhs(float(t), y, dy, *self._args)
         return dy
 
     def jacobian(self, t: float, y, rel: float = 1e-7) -> np.ndarray:
@@ -421,64 +465,63 @@ def bearing_time_derivative(t, y, sp, bp, dfdt):
         dfdt[i] = 0.0
     w = bp[BP_ROT] * sp[SP_SPEED]
     psi = w * t + sp[SP_PSI0]
-    dfdt[2] = -sp[SP_FU] * w * math.sin(psi) / sp[SP_MASS]
-    dfdt[3] = sp[SP_FU] * w * math.cos(psi) / sp[SP_MASS]
+    dfdt[JOURNAL_VX] = -sp[SP_FU] * w * math.sin(psi) / sp[SP_MASS]
+    dfdt[JOURNAL_VY] = sp[SP_FU] * w * math.cos(psi) / sp[SP_MASS]
 
 
 @njit(cache=True)
-def bearing_jacobian(t, y, jac, ytmp, f0, ftmp, pscr, sp, bp, bi, stations3, cosphi, sinphi, p2,
-                     active2, work, out2, pivot_f, force):
-    """Forward-difference Jacobian jac = df/dy (float64[n_y, n_y] out) of `bearing_rhs` at (t, y).
+def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
+    """Forward-difference Jacobian jac = df/dy (float64[n_y, n_y] out) of `bearing_rhs` at (t, y),
+    and f0 = f(t, y) (float64[n_y] out, the base evaluation).
 
     Block structure: pad k's film depends only on the journal and on pad k, so column j of every
     pad (j = xi, delta, xidot, deltadot) is perturbed in all pads at once and each pad's own
     contribution to the journal rows is read from the per-pad film outputs: 1 base + 4 journal +
-    4 shared pad evaluations. Step h_i = sqrt(eps) * max(|y_i|, s_i) with s = 1e-6 m (rad) for
-    positions and 1e-3 m/s (rad/s) for velocities. Scratch: ytmp, f0, ftmp float64[n_y],
-    pscr float64[3, n_pads]. On return out2/pivot_f hold the last perturbed evaluation (callers
-    re-evaluate at y when they need them). Returns the worst film status met.
+    4 shared pad evaluations. Step h_i = FD_EPS * max(|y_i|, s_i) with s = FD_FLOOR_POSITION for
+    positions and FD_FLOOR_VELOCITY for velocities. sp, blk, wk as in `bearing_rhs`; scratch =
+    (ytmp, ftmp float64[n_y], pscr float64[3, n_pads] rows PS_*). On return out2/pivot_f hold the
+    last perturbed evaluation (callers re-evaluate at y when they need them). Returns the worst
+    film status met.
     """
+    ytmp, ftmp, pscr = scratch
+    p2, active2, work, out2, pivot_f, force = wk
     ny = y.shape[0]
     n = pivot_f.shape[0]
     m = sp[SP_MASS]
-    eps = 1.4901161193847656e-08
-    worst = bearing_rhs(t, y, f0, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, work, out2,
-                        pivot_f, force)
+    worst = bearing_rhs(t, y, f0, sp, blk, wk)
     for k in range(n):
-        pscr[0, k] = out2[k, OUT_FX]
-        pscr[1, k] = out2[k, OUT_FY]
+        pscr[PS_FX, k] = out2[k, OUT_FX]
+        pscr[PS_FY, k] = out2[k, OUT_FY]
     for i in range(ny):
         for j in range(ny):
             jac[i, j] = 0.0
     for c in range(JOURNAL):
         for i in range(ny):
             ytmp[i] = y[i]
-        h = eps * max(abs(y[c]), 1e-6 if c < 2 else 1e-3)
+        h = FD_EPS * max(abs(y[c]), FD_FLOOR_POSITION if c < JOURNAL_VX else FD_FLOOR_VELOCITY)
         ytmp[c] = y[c] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, work,
-                         out2, pivot_f, force)
+        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
         if st > worst:
             worst = st
         for i in range(ny):
             jac[i, c] = (ftmp[i] - f0[i]) / h
-    for c in range(4):
+    for c in range(PAD_STATES):
         for i in range(ny):
             ytmp[i] = y[i]
         for k in range(n):
-            idx = JOURNAL + 4 * k + c
-            h = eps * max(abs(y[idx]), 1e-6 if c < 2 else 1e-3)
-            pscr[2, k] = h
+            idx = JOURNAL + PAD_STATES * k + c
+            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
+            pscr[PS_STEP, k] = h
             ytmp[idx] = y[idx] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, bp, bi, stations3, cosphi, sinphi, p2, active2, work,
-                         out2, pivot_f, force)
+        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
         if st > worst:
             worst = st
         for k in range(n):
-            col = JOURNAL + 4 * k + c
-            h = pscr[2, k]
-            for r in range(4):
-                row = JOURNAL + 4 * k + r
+            col = JOURNAL + PAD_STATES * k + c
+            h = pscr[PS_STEP, k]
+            for r in range(PAD_STATES):
+                row = JOURNAL + PAD_STATES * k + r
                 jac[row, col] = (ftmp[row] - f0[row]) / h
-            jac[2, col] = (out2[k, OUT_FX] - pscr[0, k]) / (m * h)
-            jac[3, col] = (out2[k, OUT_FY] - pscr[1, k]) / (m * h)
+            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
+            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
     return worst

@@ -1,6 +1,6 @@
 """Compiled LU against NumPy, and the Rosenbrock integrator's measured order of accuracy on the
 bearing system against a tight scipy Radau reference (an independent implicit method); the step
-helpers shared by both loops against the NumPy formula and an exact local error."""
+helpers of the loop against the NumPy formula and an exact local error."""
 
 import math
 
@@ -9,10 +9,10 @@ import pytest
 from scipy.integrate import solve_ivp
 
 from tpjb.nonlinear.errors import InputError
-from tpjb.nonlinear.integrate import Tolerance, lu_factor, lu_solve, state_scales
+from tpjb.nonlinear.integrate import C_STEPS, Tolerance, lu_factor, lu_solve, state_scales
 from tpjb.nonlinear.runs import RUN_DONE, BearingIntegrator
+from tpjb.reference.units import INCH
 
-INCH = 0.0254
 C = 0.004 * INCH
 
 
@@ -54,7 +54,7 @@ def test_error_decreases_at_second_order_against_radau(small_system, start_state
     for _ in range(3):
         integ = _run(system, y0, t_end, tol)
         errs.append(np.max(np.abs(integ.y[:2] - ref.y[:2, -1])) / C)
-        steps.append(t_end / integ.counters[2])
+        steps.append(t_end / integ.counters[C_STEPS])
         tol = tol.halved()
     order = np.polyfit(np.log(steps), np.log(errs), 1)[0]
     # ode23s is second order; the global error against a 1e-10 reference should fall with slope
@@ -69,7 +69,7 @@ def test_step_is_not_held_to_the_explicit_stability_limit(small_system, start_st
     T = 2 * math.pi / system.speed
     integ = _run(system, y0, T, Tolerance())
     lam = np.max(np.abs(np.linalg.eigvals(system.jacobian(0.0, integ.y))))
-    mean_step = T / integ.counters[2]
+    mean_step = T / integ.counters[C_STEPS]
     # L-stable implicit method: late in the settle the mean step exceeds RK4's 2.785/|lambda|
     assert mean_step * lam > 2.785
 
@@ -85,13 +85,13 @@ def test_tolerance_validation():
 
 def _episodes(loads, film):
     """Feed a pivot-load history (one pad, one revolution) through the step bookkeeping."""
-    from tpjb.nonlinear.integrate import N_PAD_STATS, _pad_episode
+    from tpjb.nonlinear.step_stats import N_PAD_STATS, pad_episode
 
     pst = np.zeros((N_PAD_STATS, 1, 1))
     state = np.zeros(1, dtype=np.int64)
     prev = np.zeros((2, 1))
     for f, fr in zip(loads, film):
-        _pad_episode(f, fr, 1.0, 0, 0, pst, state, prev)
+        pad_episode(f, fr, 1.0, 0, 0, pst, state, prev)
     return pst[:, 0, 0]
 
 
@@ -100,7 +100,7 @@ def test_rattle_spike_is_the_first_peak_after_a_closure_not_the_episode_peak():
     20 N, separation, a second gentler closure peaking at 8 N. The spike is the impact peak
     (10 N), not the peak load (20 N); its excess over the film load (4 N at that step) is 6 N.
     Exact bookkeeping: tolerance zero."""
-    from tpjb.nonlinear.integrate import P_IMPACTS, P_SPIKE, P_SPIKE_EXCESS, P_UNLOADED
+    from tpjb.nonlinear.step_stats import P_IMPACTS, P_SPIKE, P_SPIKE_EXCESS, P_UNLOADED
 
     loads = [0.0, 3.0, 10.0, 5.0, 12.0, 20.0, 6.0, 0.0, 0.0, 2.0, 8.0, 0.0]
     film = [0.0, 5.0, 4.0, 5.0, 12.0, 19.0, 6.0, 0.0, 0.0, 2.0, 7.0, 0.0]
@@ -112,20 +112,21 @@ def test_rattle_spike_is_the_first_peak_after_a_closure_not_the_episode_peak():
 
 
 def test_no_spike_without_a_closure():
-    """A pivot loaded from the start (state 2) and never separating has no closure, so no spike."""
-    from tpjb.nonlinear.integrate import N_PAD_STATS, P_IMPACTS, P_SPIKE, _pad_episode
+    """A pivot loaded from the start (EPISODE_LOADED) and never separating has no closure, so no spike."""
+    from tpjb.nonlinear.step_stats import (EPISODE_LOADED, N_PAD_STATS, P_IMPACTS, P_SPIKE,
+                                           pad_episode)
 
     pst = np.zeros((N_PAD_STATS, 1, 1))
-    state = np.full(1, 2, dtype=np.int64)
+    state = np.full(1, EPISODE_LOADED, dtype=np.int64)
     prev = np.zeros((2, 1))
     for f in (5.0, 9.0, 4.0, 7.0):
-        _pad_episode(f, f, 1.0, 0, 0, pst, state, prev)
+        pad_episode(f, f, 1.0, 0, 0, pst, state, prev)
     assert pst[P_IMPACTS, 0, 0] == 0 and pst[P_SPIKE, 0, 0] == 0
 
 
-# ---- the shared Rosenbrock step helpers ---------------------------------------------------------
+# ---- the Rosenbrock step helpers of the loop ---------------------------------------------------------
 def _helper_step(f, dfdt, jac, t, y, h):
-    """One ode23s step from (t, y) composed of the compiled helpers both loops call.
+    """One ode23s step from (t, y) composed of the compiled helpers the loop calls.
     Returns (k1, k2, k3, yn, err) with err the error norm for rtol = 1, s_i = 1."""
     from tpjb.nonlinear.integrate import (_build_w, _error_norm, _stage_k1, _stage_k2,
                                           _stage_k3)

@@ -49,7 +49,8 @@ def test_unphysical_run_stops_with_partial_results(small_system, start_state):
     assert "bearing 't1'" in msg and "t = " in msg
     assert ("pad " in msg) or ("NaN" in msg) or ("step size" in msg)
     part = e.value.partial
-    assert part is not None and part.status == "failed" and part.t.shape[0] >= 1
+    assert part is not None and part.status == "stopped" and part.t.shape[0] >= 1
+    assert not part.success and part.message == msg
     assert np.all(np.isfinite(part.state))
     # the reason is the message without the note about the partial result
     assert msg.startswith(e.value.reason) and "partial" not in e.value.reason
@@ -112,7 +113,10 @@ def test_machine_settles_onto_its_weight(tmp_path):
     # (period ~4 revolutions) is still ringing after 40 revolutions at ~1 % of the weight in the
     # film forces; averaged over 8 revolutions the films carry the rotor weight to 2 %
     assert fy == pytest.approx(weight, rel=0.02)
-    # the coupling end is loaded upward by the overhung impeller (MODEL.md 3: ~145 lbf up)
+    # the coupling end (bearing 0) is loaded upward: the overhung impeller's weight, outboard of
+    # the impeller-end bearing, outweighs in moment about that bearing the shaft between the
+    # bearings, so the coupling-end film holds its journal down (F_y < 0) while the impeller-end
+    # film carries more than the whole weight (F_y > 0)
     assert r.film_force[last, 1].mean() < 0 < r.film_force[last, 3].mean()
 
 

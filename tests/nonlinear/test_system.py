@@ -12,8 +12,8 @@ from tpjb.nonlinear.film_numpy import pad_film_numpy
 from tpjb.nonlinear.pad import pad_accelerations_reference, pad_inertia
 from tpjb.nonlinear.pivot import pivot_force_reference, pivot_law
 from tpjb.nonlinear.system import (BearingSystem, bearing_jacobian, bearing_time_derivative)
+from tpjb.reference.units import INCH
 
-INCH = 0.0254
 C = 0.004 * INCH
 
 
@@ -94,10 +94,13 @@ def test_block_jacobian_matches_central_differences():
     system = BearingSystem(table1(), 450.0, (0.0, -4448.0), 377.0, 4000.0)
     y = a_state(system, np.random.default_rng(2))
     ny = y.size
-    jac = np.zeros((ny, ny))
-    st = bearing_jacobian(0.01, y, jac, np.zeros(ny), np.zeros(ny), np.zeros(ny),
-                          np.zeros((3, 4)), *system.kernel_args())
+    jac, f0 = np.zeros((ny, ny)), np.zeros(ny)
+    st = bearing_jacobian(0.01, y, jac, f0, *system.kernel_args(),
+                          (np.zeros(ny), np.zeros(ny), np.zeros((3, 4))))
     assert st == 0
+    # the base evaluation is f(t, y) itself: equal up to roundoff (the film solve warm-starts
+    # from the previous active set, which can only change the order of the same operations)
+    assert np.allclose(f0, system.rhs(0.01, y), rtol=1e-12, atol=0.0)
     ref = system.jacobian(0.01, y)
     # forward (h ~ 1.5e-8 relative) vs central differences: agreement ~1e-6 of the column scale
     # (truncation error of the forward difference), checked at 1e-4
@@ -275,8 +278,9 @@ def test_default_modal_cutoff_matches_full_fe_response_at_the_journals(case):
     """MachineSystem's default modal basis against the full FE rotor: linear synchronous response
     at both journals to an impeller unbalance at 6300 rpm, rotor on the bearings' synchronous
     coefficients (tpjb.linear, at the gravity loads), gyroscopics on. Tolerance 1 %, the criterion
-    DEFAULT_CUTOFF_FACTOR was chosen by; the issue's 3 x cut-off must fail it (> 10 %), so the
-    test discriminates."""
+    DEFAULT_CUTOFF_FACTOR was chosen by; a 3 x cut-off (6-8 modes, the basis a first guess of
+    "a few modes above the running speed" gives) must fail it (> 10 %), so the test
+    discriminates."""
     from tpjb.linear.coefficients import bearing_coefficients
     from tpjb.linear.rotordynamics import static_loads
     from tpjb.nonlinear.machine_system import MachineSystem
@@ -381,7 +385,7 @@ def test_dry_pad_drifts_into_contact_without_a_stop_and_is_caught_by_one():
     code, it, s, b, _, RUN_DONE = _dry_pad_run(0.25 * C)
     assert code == RUN_DONE
     lo, hi = b.tilt_stop_angles
-    r = it.result("done", "")
+    r = it.result("finished", "")
     tilt = s.layout.pads(r.state)[:, 0, 1]
     assert tilt.min() < 0.95 * lo                 # it reached the stop (records: 1/360 rev)
     assert tilt.min() > 1.05 * lo

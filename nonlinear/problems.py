@@ -1,0 +1,184 @@
+"""The bearing-only and machine systems as problems of the integrator (`integrate.rosenbrock`).
+
+A problem is a namedtuple: its class is the problem kind (the integrator dispatches on it at
+compile time, `integrate.register_problem`), its fields the packed arrays its hooks need.
+
+    BearingProblem(params, block, work, jac_scratch, stats, records)
+        params       sp float64[SP_SIZE] of `system.BearingSystem`
+        block, work  the block tuples of `system.bearing_rhs` (`BearingBlock.kernel_args`,
+                     `BearingBlock.kernel_work`)
+        jac_scratch  (ytmp (n_y,), ftmp (n_y,), pscr (3, n_pads)) of `system.bearing_jacobian`
+        stats        `step_stats.BearingStats`, records `step_stats.BearingRecords`
+
+    MachineProblem(rotor, supports, pad_off, blocks, works, rhs_scratch, jac_scratch, stats,
+                   records)
+        rotor ... rhs_scratch   the packed arguments of `machine_system.machine_rhs`
+        jac_scratch             the scratch of `machine_derivatives.machine_jacobian`
+        stats        `step_stats.MachineStats`, records `step_stats.MachineRecords`
+
+Hooks of each kind (the contract of `integrate`):
+
+* begin: bearing-only, `system.bearing_jacobian` gives J and, as its base evaluation, F0 (9
+  right-hand-side evaluations counted); a non-finite F0 is a contact, located at the last pad
+  whose film reports h <= 0 in the Jacobian's last evaluation (C_FAIL_PAD = -1: NaN without a
+  film contact). Machine: `machine_jacobian`, then F0 by one `machine_rhs` (1 evaluation counted:
+  the Jacobian's block evaluations are not right-hand sides); a film contact in F0 is located at
+  the first bearing/pad in contact, C_FAIL_PAD = 1000 b + k. Then T = df/dt.
+* contact after a stage: the first pad (bearing-only: k; machine: 1000 b + k) whose film reports
+  h <= 0, with its h_min (C_FAIL_HMIN); C_FAIL_PAD = -1 when no film reports one.
+* step statistics and records: `tpjb.nonlinear.step_stats`.
+
+Numba caches the compiled loop per problem kind with the integrator's source file
+(`integrate.py`): after editing a hook here, delete the caches (`*.nbi`, `*.nbc`).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from tpjb.nonlinear.film import OUT_HMIN, OUT_STATUS
+from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_JAC, ProblemHooks,
+                                      register_problem)
+from tpjb.nonlinear.machine_derivatives import machine_jacobian, machine_time_derivative
+from tpjb.nonlinear.machine_system import machine_rhs
+from tpjb.nonlinear.step_stats import (bearing_record, bearing_step_stats, machine_record,
+                                       machine_step_stats)
+from tpjb.nonlinear.system import (BLK_BP, W_OUT, W_PIVOT_F, bearing_jacobian, bearing_rhs,
+                                   bearing_time_derivative)
+
+BearingProblem = namedtuple("BearingProblem", "params block work jac_scratch stats records")
+MachineProblem = namedtuple("MachineProblem", "rotor supports pad_off blocks works rhs_scratch "
+                                              "jac_scratch stats records")
+# machine contact location: C_FAIL_PAD = CONTACT_BEARING_STRIDE * bearing + pad
+CONTACT_BEARING_STRIDE = 1000
+# right-hand-side evaluations of one bearing-only Jacobian: 1 base + 4 journal + 4 pad columns
+BEARING_JACOBIAN_EVALUATIONS = 9.0
+
+
+@njit(cache=True)
+def _contact_pad(out2, counters):
+    """Note the first pad whose film thickness went <= 0 (counters C_FAIL_PAD, C_FAIL_HMIN)."""
+    for k in range(out2.shape[0]):
+        if out2[k, OUT_STATUS] == 1.0:
+            counters[C_FAIL_PAD] = k
+            counters[C_FAIL_HMIN] = out2[k, OUT_HMIN]
+            return True
+    return False
+
+
+# ---- bearing-only system ----------------------------------------------------------------------
+@njit(cache=True)
+def _bearing_begin(p, t, y, jac, f0, dfdt, counters):
+    bearing_jacobian(t, y, jac, f0, p.params, p.block, p.work, p.jac_scratch)
+    counters[C_JAC] += 1.0
+    counters[C_FEV] += BEARING_JACOBIAN_EVALUATIONS
+    bad = False
+    for i in range(y.shape[0]):
+        if not math.isfinite(f0[i]):
+            bad = True
+    if bad:
+        out2 = p.work[W_OUT]
+        counters[C_FAIL_PAD] = -1.0
+        for k in range(out2.shape[0]):
+            if out2[k, OUT_STATUS] == 1.0:
+                counters[C_FAIL_PAD] = k
+                counters[C_FAIL_HMIN] = out2[k, OUT_HMIN]
+        return False
+    bearing_time_derivative(t, y, p.params, p.block[BLK_BP], dfdt)
+    return True
+
+
+@njit(cache=True)
+def _bearing_rhs(p, t, y, dy):
+    return bearing_rhs(t, y, dy, p.params, p.block, p.work)
+
+
+@njit(cache=True)
+def _bearing_contact(p, counters):
+    return _contact_pad(p.work[W_OUT], counters)
+
+
+@njit(cache=True)
+def _bearing_step_stats(p, t, h, y):
+    bearing_step_stats(t, h, y, p.stats, p.work[W_PIVOT_F], p.work[W_OUT])
+
+
+@njit(cache=True)
+def _bearing_record(p, i, t, y):
+    return bearing_record(i, t, y, p.records, p.work[W_PIVOT_F], p.work[W_OUT])
+
+
+# ---- machine system ---------------------------------------------------------------------------
+@njit(cache=True)
+def _machine_contact_location(works, counters):
+    """Note the first bearing/pad in film contact: counters[C_FAIL_PAD] = 1000 b + k (-1: none)."""
+    for b in range(len(works)):
+        if _contact_pad(works[b][W_OUT], counters):
+            counters[C_FAIL_PAD] += CONTACT_BEARING_STRIDE * b
+            return True
+    counters[C_FAIL_PAD] = -1.0
+    return True
+
+
+@njit(cache=True)
+def _machine_begin(p, t, y, jac, f0, dfdt, counters):
+    machine_jacobian(t, y, jac, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.jac_scratch)
+    counters[C_JAC] += 1.0
+    s0 = machine_rhs(t, y, f0, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.rhs_scratch)
+    counters[C_FEV] += 1.0
+    if s0 == 1:
+        _machine_contact_location(p.works, counters)
+        return False
+    machine_time_derivative(t, y, p.rotor, dfdt)
+    return True
+
+
+@njit(cache=True)
+def _machine_rhs(p, t, y, dy):
+    return machine_rhs(t, y, dy, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.rhs_scratch)
+
+
+@njit(cache=True)
+def _machine_contact(p, counters):
+    return _machine_contact_location(p.works, counters)
+
+
+@njit(cache=True)
+def _machine_step_stats(p, t, h, y):
+    hmat, minv_s, c_s, k_s = p.supports
+    fm, fs, journal = p.rhs_scratch
+    machine_step_stats(t, h, y, p.rotor, hmat, p.works, journal, p.stats)
+
+
+@njit(cache=True)
+def _machine_record(p, i, t, y):
+    mp, omega, two_zeta_omega, gyro, grav, unb, phij = p.rotor
+    return machine_record(i, t, y, mp, p.works, p.records)
+
+
+register_problem(BearingProblem, ProblemHooks(_bearing_begin, _bearing_rhs, _bearing_contact,
+                                              _bearing_step_stats, _bearing_record))
+register_problem(MachineProblem, ProblemHooks(_machine_begin, _machine_rhs, _machine_contact,
+                                              _machine_step_stats, _machine_record))
+
+
+# ---- building the problems (Python) -----------------------------------------------------------
+def bearing_problem(system, stats, records) -> BearingProblem:
+    """The BearingProblem of a `system.BearingSystem` with these statistics and record buffers."""
+    sp, blk, wk = system.kernel_args()
+    ny = system.layout.size
+    scratch = (np.zeros(ny), np.zeros(ny), np.zeros((3, system.layout.n_pads)))
+    return BearingProblem(sp, blk, wk, scratch, stats, records)
+
+
+def machine_problem(system, stats, records) -> MachineProblem:
+    """The MachineProblem of a `machine_system.MachineSystem` with these statistics and records."""
+    rotor, supports, pad_off, blocks, works, rhs_scratch = system.kernel_args()
+    jac_scratch = system.jacobian_args()[-1]
+    return MachineProblem(rotor, supports, pad_off, blocks, works, rhs_scratch, jac_scratch,
+                          stats, records)
+
