@@ -56,16 +56,16 @@ its packed arrays. The loop reaches the problem only through five hooks,
     problem_record(problem, i, t, y) -> bool: record i at an output time (False: buffer full),
 
 and `register_problem(cls, ProblemHooks(...))` maps a namedtuple class to its five compiled
-hooks (`tpjb.nonlinear.problems` registers the bearing-only and machine problems). A problem class
-used with the cached `rosenbrock` must be importable by every process that loads the cache (a
-module-level class of tpjb); others use `rosenbrock_uncached`, the same loop compiled without the
-cache. Dispatch is by
+hooks (`tpjb.nonlinear.problems` registers the bearing-only and machine problems). Dispatch is by
 the type of `problem`, at compile time (numba overloads of the hook stubs): each kind gets its own
 compiled loop, with direct calls to its kernels. The compiled loop is cacheable (cache=True)
 because its cache key is the problem's namedtuple type, a module-level class. Passing the kernels
 themselves as first-class function arguments would not be: numba keys such a specialisation by
 the dispatcher objects, which are new in every process, so every new process recompiled the loop
-(measured with numba 0.68: a cache miss and a new cache file per run).
+(measured with numba 0.68: a cache miss and a new cache file per run). A problem class used with
+the cached `rosenbrock` must be importable by every process that loads the cache (a module-level
+class of tpjb); others (tests, experiments) use `rosenbrock_uncached`, the same loop compiled
+without the cache.
 
 Packing
 -------
@@ -81,7 +81,7 @@ Packing
               the iteration matrix and its LU, and the stage vectors (rows V_*)
 
 Compiled API: ``lu_factor(a, piv) -> int``, ``lu_solve(a, piv, b)`` (in place, partial pivoting,
-no allocation), ``rosenbrock`` and its step helpers (`_clip_step`, `_build_w`, `_stage_k1`,
+no allocation), ``rosenbrock`` (and ``rosenbrock_uncached``) and its step helpers (`_clip_step`, `_build_w`, `_stage_k1`,
 `_stage_k2`, `_stage_k3`, `_error_norm`, `_next_step`, `_retry_step`). Python: ``Tolerance``,
 ``state_scales(system)``, ``register_problem``, ``ProblemHooks``. The per-step statistics index
 names (P_*, J_*, MJ_*) live in `tpjb.nonlinear.step_stats` and are re-exported here.
