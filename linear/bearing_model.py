@@ -4,7 +4,7 @@ One idea: map a vector of the bearing's free degrees of freedom to the forces ac
 a *film backend*, so that the same equilibrium and coefficient code runs on the compiled 1-D film
 (`tpjb.nonlinear.film`, the film of the transient) and on any other film obeying the backend
 contract below -- e.g. the independent 2-D reference, whose backend lives in
-`tpjb.validation.film_backends` (linear/ depends on nonlinear/ only).
+`tpjb.reference.reynolds2d_film` (linear/ depends on nonlinear/ only).
 
 DOF vector (SI; frames and signs of `tpjb.nonlinear.bearing`)
 ------------------------------------------------------------
@@ -77,7 +77,7 @@ class CompiledFilm:
         m = self.model
         self.n_pads = m.n_pads
         self._args = (m.stations, m.dtheta, m.R, m.L, m.arm, m.mu)
-        self._tail = (m.p_cav, m.periodic)
+        self._tail = (m.p_cav, m.periodic, m.flow_factor, m.leak_factor)
 
     def evaluate(self, U: float, journal: np.ndarray, pads: np.ndarray):
         m = self.model
@@ -106,7 +106,7 @@ def make_backend(bearing: Bearing, film_backend=None):
     return film_backend
 
 
-class BearingSystem:
+class BearingForceModel:
     """The free DOFs of a bearing, their generalised forces and finite-difference derivatives.
 
     Attributes: bearing; backend (film); dof_names (list of str, e.g. ["x", "y", "xi_0", "delta_0",

@@ -19,8 +19,8 @@ import pytest
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.runs import run_orbit
 from tpjb.nonlinear.system import BearingSystem
-from tpjb.reference.units import INCH, LB, LBF, RPM
-from tpjb.validation.transient_setup import static_equilibrium, table1_system
+from tpjb.reference.units import INCH, LBF, OZ_IN, RPM
+from tpjb.validation.pipeline.bearing_runs import static_equilibrium, table1_system
 
 
 def test_rhs_evaluation(benchmark):
@@ -79,7 +79,7 @@ def test_machine_rhs_two_5pad_bearings(benchmark):
     w = 6300 * 2 * math.pi / 60
     # 3 x the speed (6-8 modes), stated explicitly: the timing is that of the bearing blocks
     ms = MachineSystem(mach, w, cutoff=3.0 * w,
-                       unbalances=(Unbalance(mach.stations["impeller"], 20 * INCH * LB / 16),))
+                       unbalances=(Unbalance(mach.stations["impeller"], 20 * OZ_IN),))
     y = np.zeros(ms.layout.size)
     dy = np.empty_like(y)
     ms.rhs_into(0.0, y, dy)
@@ -93,13 +93,13 @@ def test_compressor_startup(benchmark):
     300 rpm/s (21.4 s simulated; quasi-steady: the sweep rate alpha / omega_n^2 ~ 1e-4 at the
     ~3500 rpm critical), from the static equilibrium at 500 rpm. Budget (module docstring):
     <= 3 min wall."""
-    from tpjb.validation.transient_setup import machine_equilibrium, startup_run
+    from tpjb.validation.pipeline.machine_runs import machine_equilibrium, startup_run
 
     rpm = RPM
     machine_equilibrium("compressor_alternate", 500 * rpm, top_speed=6930 * rpm)  # not timed
 
     def go():
-        return startup_run("compressor_alternate", 20 * INCH * LB / 16, 500 * rpm,
+        return startup_run("compressor_alternate", 20 * OZ_IN, 500 * rpm,
                            6930 * rpm, 300 * rpm)
 
     r = benchmark.pedantic(go, rounds=1, iterations=1)

@@ -7,12 +7,13 @@ import numpy as np
 import pytest
 
 from tpjb.linear import equilibrium as eqm
-from tpjb.linear.bearing_model import BearingSystem
+from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.pivot import hertz_coefficient
 from tpjb.reference import cases
+from tpjb.reference.units import ATM, LBF
 
 CASE = cases.load("table1_bearing")
 B = CASE.bearing()
@@ -30,7 +31,7 @@ def test_table1_residuals_hold():
     # The requirement: load residual <= 1e-9 of the load.
     assert r.load_residual <= 1e-9 * np.linalg.norm(W)
     # Independent re-evaluation of the film at the solution: pad moments and pivot balance.
-    sysm = BearingSystem(B)
+    sysm = BearingForceModel(B)
     out, status = sysm.film(SPEED, r.q)
     assert status == film.STATUS_OK
     K = hertz_coefficient(B.pivot)
@@ -102,16 +103,16 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     float), the continuation in p_cav finds it. Checked like the Table-1 case: load carried to
     1e-9, every pad's film moment and pivot balance to 1e-9 of the load, lifted pads unloaded."""
     bc = cases.load("compressor_original_bearings")
-    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-101325.0)
+    lub = dataclasses.replace(bc.bearings["coupling_end"].lubricant, cavitation_pressure=-ATM)
     b = dataclasses.replace(bc.bearings["coupling_end"], lubricant=lub)
-    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
+    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * LBF])
     with pytest.raises(eqm.EquilibriumError):
         eqm._solve_equilibrium(b, speed, w)
     r = eqm.solve_equilibrium(b, speed, w)
     assert r.continuation_steps > len(eqm.CAVITATION_STEPS)
     wn = np.linalg.norm(w)
     assert r.load_residual <= 1e-9 * wn
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     out, status = sysm.film(speed, r.q)
     assert status == film.STATUS_OK
     f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
@@ -120,8 +121,47 @@ def test_suction_equilibrium_found_by_continuation_in_the_cavitation_pressure():
     assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
 
 
+@pytest.mark.parametrize("how", ["p_cav = -inf", "model.cavitation = none"])
+def test_unbounded_film_equilibrium_found_by_continuation_through_finite_bounds(how):
+    """The same coupling end with no cavitation bound (p_cav = -inf, film tension unlimited): a
+    cold Newton start fails like the suction case, the continuation through the finite bounds
+    `UNBOUNDED_STEPS` finds it. Checked as above (load, moments, pivots to 1e-9 of the load), and
+    against its own premise: the film's lowest pressure lies above the last finite bound, so the
+    bounded problem at that bound has the same solution (solving it from the unbounded result
+    moves no DOF by more than 1e-9 of the clearance)."""
+    bc = cases.load("compressor_original_bearings")
+    b = bc.bearings["coupling_end"]
+    if how == "p_cav = -inf":
+        lub = dataclasses.replace(b.lubricant, cavitation_pressure=-math.inf)
+        b = dataclasses.replace(b, lubricant=lub)
+    else:
+        lub = b.lubricant
+        b = dataclasses.replace(b, model=dataclasses.replace(b.model, cavitation="none"))
+    assert b.film_cavitation_pressure == -math.inf
+    speed, w = 2000 * math.pi / 30, np.array([0.0, 145 * 4.4482216152605])
+    with pytest.raises(eqm.EquilibriumError):
+        eqm._solve_equilibrium(b, speed, w)
+    r = eqm.solve_equilibrium(b, speed, w)
+    assert r.continuation_steps >= len(eqm.UNBOUNDED_STEPS)
+    wn = np.linalg.norm(w)
+    assert r.load_residual <= 1e-9 * wn
+    sysm = BearingForceModel(b)
+    out, status = sysm.film(speed, r.q)
+    assert status == film.STATUS_OK
+    f_piv = hertz_coefficient(b.pivot) * np.maximum(r.xi, 0.0) ** 1.5
+    np.testing.assert_allclose(out[:, film.OUT_FR], f_piv, rtol=0, atol=1e-9 * wn)
+    assert np.max(np.abs(out[:, film.OUT_M])) <= 1e-9 * wn * sysm.arm
+    assert np.any(r.lifted) and np.all(r.pivot_load[r.lifted] == 0)
+    last = eqm.UNBOUNDED_STEPS[-1]
+    assert np.min(sysm.backend.model.pressure) > last
+    bounded = dataclasses.replace(b, lubricant=dataclasses.replace(lub, cavitation_pressure=last),
+                                  model=dataclasses.replace(b.model, cavitation="bounded"))
+    rb = eqm.solve_equilibrium(bounded, speed, w, start=r.q)
+    assert np.max(np.abs(rb.q - r.q) / BearingForceModel(bounded).scale) <= 1e-9
+
+
 def test_no_equilibrium_is_a_clear_error():
-    with pytest.raises(eqm.EquilibriumError, match=r"'example'.*3600 rpm.*-2e\+07") as info:
+    with pytest.raises(eqm.EquilibriumError, match=r"'example'.*376.991 rad/s \(60 Hz\).*-2e\+07") as info:
         eqm.solve_equilibrium(B, SPEED, (0.0, -2e7))
     # What was reached is reported: a load fraction short of 1 (continuation stalled), or the
     # full load at a film thinner than the floor (here e/C_b ~ 35 on the crushed Hertz pivots).
@@ -157,11 +197,11 @@ def test_unloaded_pad_is_parked_on_its_pivot():
     b = _three_pads(0.15625, "LBP", -1)
     r = eqm.solve_equilibrium(b, 100.0, (4074.3665431525205, 0.0))
     assert r.load_residual <= 1e-9 * 4074.3665431525205
-    sysm = BearingSystem(b)
+    sysm = BearingForceModel(b)
     out, _ = sysm.film(100.0, r.q)
     assert np.all(out[2, :film.OUT_HMIN] == 0.0)          # exactly pressureless
     assert r.xi[2] == 0.0 and r.pivot_load[2] == 0.0 and not r.lifted[2]
-    # Inside its pressureless range (the geometric bound of BearingSystem.dry_tilt) ...
+    # Inside its pressureless range (the geometric bound of BearingForceModel.dry_tilt) ...
     assert b.rotation * (r.delta[2] - sysm.dry_tilt(r.q, 2)) < 0
     # ... and, independently of the solver, no loaded tilt exists on the pivot (xi = 0): over
     # tilts up to 3 C_b/(R+t) into the wedge the film moment never changes sign while loaded.

@@ -49,7 +49,7 @@ def solve(f, p_cav=-math.inf, **over):
     act = np.zeros(n, dtype=np.int64)
     out = np.zeros(film.OUT_SIZE)
     status = film.film_solve(f["hf"], f["hc"], f["hdot"], f["ds"], f["L"], f["mu"], f["U"], p_cav,
-                             f["periodic"], p, act, film.make_work(n), out)
+                             f["periodic"], 2.0 / 3.0, 1.0, p, act, film.make_work(n), out)
     assert status == film.STATUS_OK
     return p, act.astype(bool)
 
@@ -95,7 +95,8 @@ def test_mass_balance_of_every_full_film_cell(f, p_cav):
     p, act = solve(f, p_cav)
     res, mag, q, leak, sq, _ = balance_terms(f, p)
     # 1e-10 of the row's componentwise scale: a backward-stable tridiagonal solve leaves residuals
-    # of order N eps times it (~1e-14); 1e-10 is the bound.
+    # of order N eps times it (~1e-14); 1e-10 leaves four decades of margin, and a wrong flux term
+    # leaves an O(1) residual.
     assert np.all(np.abs(res[~act]) <= 1e-10 * mag[~act])
     if not np.isfinite(p_cav):
         # whole film: inflow through the edges = side leakage + squeeze (periodic: no edges)

@@ -1,8 +1,10 @@
 """Units at the boundary: text with units -> SI, the bearing-engineering 'mil', ASTM D2161 SSU.
 
 Expected values are exact unit definitions (1 in = 0.0254 m, 1 lbf = 4.4482216152605 N,
-1 lb = 0.45359237 kg), published conversion factors and a published conversion table, never outputs
-of the code under test. Tolerances of 1e-12 relative are floating-point round-off only.
+1 lb = 0.45359237 kg: the module's unit constants, themselves checked against those definitions in
+tests/reference/test_unit_constants.py), published conversion factors and a published
+conversion table, never outputs of the text parser under test. Tolerances of 1e-12 relative are
+floating-point round-off only.
 """
 
 from __future__ import annotations
@@ -13,11 +15,8 @@ import pytest
 
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference import units
+from tpjb.reference.units import INCH, LB, LBF, PSI
 
-INCH = 0.0254              # m, exact by definition
-LBF = 4.4482216152605      # N, exact by definition (lb * standard gravity)
-LB = 0.45359237            # kg, exact by definition
-PSI = LBF / INCH**2        # Pa
 RTOL = 1e-12               # floating-point round-off only
 
 
