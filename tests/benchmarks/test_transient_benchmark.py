@@ -95,12 +95,10 @@ def test_compressor_startup(benchmark):
     <= 3 min wall."""
     from tpjb.validation.pipeline.machine_runs import machine_equilibrium, startup_run
 
-    rpm = RPM
-    machine_equilibrium("compressor_alternate", 500 * rpm, top_speed=6930 * rpm)  # not timed
+    machine_equilibrium("compressor_alternate", 500 * RPM, top_speed=6930 * RPM)  # not timed
 
     def go():
-        return startup_run("compressor_alternate", 20 * OZ_IN, 500 * rpm,
-                           6930 * rpm, 300 * rpm)
+        return startup_run("compressor_alternate", 20 * OZ_IN, 500 * RPM, 6930 * RPM, 300 * RPM)
 
     r = benchmark.pedantic(go, rounds=1, iterations=1)
     n_rev = r.rev_time.shape[0]
