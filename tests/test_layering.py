@@ -4,7 +4,7 @@ Between the top-level packages: reference and nonlinear depend on nothing of our
 read types and errors from nonlinear), linear uses nonlinear only, validation uses all.
 
 Inside validation: the pipeline and the calibration tools use only the models and references (no
-study, plot, command or registry); plots draw results and never import a study; the command line
+study, plot, command or registry); the sweep engine uses those and the pipeline; plots draw results and never import a study; the command line
 imports no study internals (only the registry, the report, the pipeline, the plots and the
 models); the registry imports no study (it discovers them).
 """
@@ -28,12 +28,13 @@ VALIDATION_ALLOWED = {
     "calibration": MODELS | {"tpjb.validation.calibration"},
     "plots": MODELS | {"tpjb.validation.plots"},
     "cli": MODELS | {"tpjb.validation.cli", "tpjb.validation.registry", "tpjb.validation.report",
-                     "tpjb.validation.pipeline", "tpjb.validation.plots"},
+                     "tpjb.validation.pipeline", "tpjb.validation.plots", "tpjb.validation.sweep"},
+    "sweep": MODELS | {"tpjb.validation.sweep", "tpjb.validation.pipeline"},
     "registry.py": {"tpjb.validation.studies"},     # the package only, to discover its modules
     "report.py": MODELS | {"tpjb.validation.registry"},
     "studies": MODELS | {"tpjb.validation.studies", "tpjb.validation.registry",
                          "tpjb.validation.pipeline", "tpjb.validation.calibration",
-                         "tpjb.validation.plots"},
+                         "tpjb.validation.plots", "tpjb.validation.sweep"},
 }
 
 

@@ -1,0 +1,18 @@
+"""tpjb.validation.sweep -- bearing redesign search: a design space in, a ranked table out.
+
+| module            | job |
+|-------------------|-----|
+| `space`           | the design-space file: base machine, varied bearings, axes -> the grid of `Design`s |
+| `toml_text`       | TOML text of a parsed document (a design's case file is written with it) |
+| `variant`         | design + base machine -> one self-contained case file, read and checked by the case parser |
+| `linear_stage`    | stage 1, (design, case) -> `LinearRecord`: equilibria, min film, power loss, least log decrement, unbalance response |
+| `nonlinear_stage` | stage 2, (design, case) -> `StartupRecord`: startup ramps, pivot loads, unloading, jumps, film |
+| `cache`           | content hash of (design, base case, settings, code version) and the JSON record store |
+| `engine`          | where the stages run: a local process pool or a Dask cluster; cache look-up, progress, interruption |
+| `ranking`         | screen gates, linear score, the designs sent to the startups, Pareto layers, the final order |
+| `table`           | one row per design with units: sweep.csv, sweep.json; bit-for-bit comparison of tables |
+| `run`             | `run_sweep`: the steps above in order, `SweepCase`, `SweepResult` |
+
+Built-in spaces live in `tpjb/reference/cases/spaces/` (`compressor_redesign`). The sweep uses the
+models, the references and the pipeline; no study, plot or command (tests/test_layering.py).
+"""

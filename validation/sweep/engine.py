@@ -1,0 +1,230 @@
+"""Where the stage functions run: this process's pool of worker processes, or a Dask cluster.
+
+    evaluate(stage, designs, case, jobs=1, scheduler=None, cache=None, ...) -> Evaluation
+    run_task(stage, design, case) -> record      the task every route runs (a plain function)
+    local_pool(jobs) -> ProcessPoolExecutor      the local route's pool (usable as `executor`)
+
+Routes. Without a scheduler, a `concurrent.futures.ProcessPoolExecutor` of `jobs` processes started
+with the "spawn" method (fresh interpreters, nothing inherited from this process but the
+environment). With `scheduler` (a `dask.distributed` scheduler address, a `distributed.Client` or a
+`LocalCluster`), the same `run_task` calls are submitted to that cluster (`Client.submit`, one task
+per distinct record) and collected with `distributed.as_completed`. Dask is imported only then: the
+local route needs no cluster (`pip install tpjb[cluster]` adds dask.distributed).
+
+Determinism. A record depends only on (design, case, code): every task computes in a fixed order
+inside itself (the stage functions), results are keyed by design id and returned sorted by it,
+never in completion order, and the BLAS / OpenMP libraries run one thread per process
+(OPENBLAS_NUM_THREADS = OMP_NUM_THREADS = MKL_NUM_THREADS = 1 in the environment the local pool's
+processes start with; `distributed`'s nanny sets the same variables before it starts a worker,
+its `distributed.nanny.pre-spawn-environ` default). Multi-threaded BLAS may sum in a different order
+from run to run; one thread in every worker makes the local and cluster tables equal bit for bit
+(tested with a 2-worker LocalCluster).
+
+Cache and interruption. Before anything is submitted, every design's record key
+(`cache.record_key`) is looked up in the cache; designs with the same key are computed once. Each
+record is written to the cache as soon as it arrives, in this process, so an interrupted sweep
+(Ctrl-C, a killed job) keeps every finished record and the next run with the same cache computes
+only the rest. A record whose task raised an unexpected exception (status "error") is returned
+but not cached. Pending tasks are cancelled when the collection loop is interrupted.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing
+import os
+import sys
+import time
+import traceback
+from dataclasses import dataclass, field, replace
+
+SINGLE_THREAD_ENV = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+                     "NUMBA_NUM_THREADS": "1"}
+STAGES = ("linear", "startup")
+
+
+def stage_function(stage: str):
+    """(function, record type) of a stage name."""
+    if stage == "linear":
+        from tpjb.validation.sweep.linear_stage import LinearRecord, linear_screen
+
+        return linear_screen, LinearRecord
+    if stage == "startup":
+        from tpjb.validation.sweep.nonlinear_stage import StartupRecord, startup_stage
+
+        return startup_stage, StartupRecord
+    from tpjb.nonlinear.errors import InputError
+
+    raise InputError("stage", stage, f"one of {', '.join(STAGES)}")
+
+
+def run_task(stage: str, design, case):
+    """One stage of one design; an unexpected exception becomes a record with status "error"."""
+    func, kind = stage_function(stage)
+    try:
+        return func(design, case)
+    except Exception as exc:  # reported in the table, never a lost sweep
+        last = traceback.format_exception_only(type(exc), exc)[-1].strip()
+        return kind(design=design.id, status="error", reason=last)
+
+
+def _pin_threads() -> None:
+    """Worker initializer: the single-thread settings (effective for libraries not loaded yet)."""
+    os.environ.update(SINGLE_THREAD_ENV)
+
+
+@contextlib.contextmanager
+def _environment(values: dict):
+    """os.environ with `values` set inside the block (child processes started there inherit it)."""
+    old = {k: os.environ.get(k) for k in values}
+    os.environ.update(values)
+    try:
+        yield
+    finally:
+        for k, v in old.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+@contextlib.contextmanager
+def local_pool(jobs: int):
+    """A spawn-started ProcessPoolExecutor of `jobs` single-threaded worker processes."""
+    from concurrent.futures import ProcessPoolExecutor
+
+    with _environment(SINGLE_THREAD_ENV):
+        pool = ProcessPoolExecutor(max_workers=max(1, int(jobs)), initializer=_pin_threads,
+                                   mp_context=multiprocessing.get_context("spawn"))
+        try:
+            yield pool
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+def warm_up() -> str:
+    """Import the models and load the compiled film once (a worker's start-up cost, for benchmarks)."""
+    import numpy as np
+
+    from tpjb.linear.coefficients import bearing_coefficients
+    from tpjb.reference import cases
+
+    b = cases.load("table1_bearing").bearing()
+    bearing_coefficients(b, 300.0, np.array([0.0, -1000.0]))
+    return str(os.getpid())
+
+
+@dataclass
+class Evaluation:
+    """Records of one stage by design id (sorted), how many were computed and taken from the
+    cache, and the wall time [s]."""
+
+    stage: str
+    records: dict
+    computed: int = 0
+    cached: int = 0
+    seconds: float = 0.0
+    keys: dict = field(default_factory=dict)
+
+
+def _client(scheduler):
+    """(Client, whether this function created it) for an address, a Client or a cluster."""
+    try:
+        from distributed import Client
+    except ImportError:  # pragma: no cover - depends on the environment
+        from tpjb.nonlinear.errors import InputError
+
+        raise InputError("--scheduler", scheduler, "dask.distributed installed "
+                         "(pip install 'tpjb[cluster]')") from None
+    if isinstance(scheduler, Client):
+        return scheduler, False
+    address = getattr(scheduler, "scheduler_address", scheduler)
+    return Client(address, set_as_default=False), True
+
+
+def evaluate(stage: str, designs, case, *, jobs: int = 1, scheduler=None, executor=None,
+             cache=None, progress: bool = True, on_record=None) -> Evaluation:
+    """Records of `stage` for every design (module docstring).
+
+    designs: `space.Design`s; case: the `run.SweepCase`; jobs: local worker processes; scheduler:
+    Dask scheduler address / Client / cluster (None: local); executor: an existing
+    concurrent.futures executor to use instead of a new local pool; cache: a `cache.RecordCache`
+    (None: no cache); on_record(record): called in this process for each computed record, after
+    it is cached (an exception raised there interrupts the evaluation, as Ctrl-C would)."""
+    from tqdm import tqdm
+
+    _, kind = stage_function(stage)
+    t0 = time.perf_counter()
+    designs = sorted(designs, key=lambda d: d.id)
+    keys = {d.id: case.key_of(d, stage) for d in designs}
+    groups: dict[str, list] = {}
+    for d in designs:
+        groups.setdefault(keys[d.id], []).append(d)
+    records, todo = {}, []
+    for key, group in groups.items():
+        hit = cache.get(stage, key) if cache is not None else None
+        if hit is not None:
+            rec = kind.from_dict(hit)
+            for d in group:
+                records[d.id] = replace(rec, design=d.id)
+        else:
+            todo.append((key, group))
+    cached = len(records)
+    bar = tqdm(total=len(designs), initial=cached, desc=f"{stage} stage", unit="design",
+               disable=not progress, file=sys.stderr)
+
+    def collect(key, rec):
+        if rec.status != "error" and cache is not None:
+            cache.put(stage, key, replace(rec, design="").to_dict())
+        for d in groups[key]:
+            records[d.id] = replace(rec, design=d.id)
+        bar.update(len(groups[key]))
+        if on_record is not None:
+            on_record(rec)
+
+    try:
+        if todo and scheduler is not None:
+            _on_dask(stage, todo, case, scheduler, collect)
+        elif todo:
+            _on_pool(stage, todo, case, jobs, executor, collect)
+    finally:
+        bar.close()
+    ordered = {k: records[k] for k in sorted(records)}
+    return Evaluation(stage, ordered, computed=len(designs) - cached, cached=cached,
+                      seconds=time.perf_counter() - t0, keys=keys)
+
+
+def _on_pool(stage, todo, case, jobs, executor, collect) -> None:
+    from concurrent.futures import as_completed
+
+    with contextlib.ExitStack() as stack:
+        pool = executor if executor is not None else stack.enter_context(local_pool(jobs))
+        futures = {pool.submit(run_task, stage, group[0], case): key for key, group in todo}
+        try:
+            for fut in as_completed(futures):
+                collect(futures[fut], fut.result())
+        except BaseException:
+            for fut in futures:
+                fut.cancel()
+            raise
+
+
+def _on_dask(stage, todo, case, scheduler, collect) -> None:
+    from distributed import as_completed
+
+    client, own = _client(scheduler)
+    try:
+        futures = {}
+        for key, group in todo:
+            fut = client.submit(run_task, stage, group[0], case, pure=False,
+                                key=f"tpjb-{stage}-{group[0].id}-{key[:12]}")
+            futures[fut.key] = (fut, key)
+        try:
+            for fut in as_completed([f for f, _ in futures.values()], loop=client.loop):
+                collect(futures[fut.key][1], fut.result())
+        except BaseException:
+            client.cancel([f for f, _ in futures.values()])
+            raise
+    finally:
+        if own:
+            client.close()
