@@ -11,8 +11,9 @@ changes), so two designs that change the same inputs share a key whatever their 
 document is included as well so that the key names the base explicitly. The code version is the
 installed tpjb version and the sha256 of every source file that computes a record: the packages
 nonlinear, linear, reference (with its case files; not the design-space files, whose content
-reaches the key through the design and the settings) and validation's pipeline and sweep, read in
-sorted order; any edit to them makes a new key (a git revision would miss uncommitted edits).
+reaches the key through the design and the settings), validation's pipeline, and the sweep modules
+that build a design's case and compute its record (`SWEEP_FILES`; not the engine, ranking or
+table, which only move and order records), read in sorted order; any edit to them makes a new key (a git revision would miss uncommitted edits).
 
 Store. One JSON file per record, `<folder>/<stage>/<key[:2]>/<key>.json`, written atomically
 (`tpjb.nonlinear.results.write_atomic`), so an interrupted sweep leaves whole records or none. NaN
@@ -28,7 +29,9 @@ import json
 import os
 from pathlib import Path
 
-CODE_PARTS = ("nonlinear", "linear", "reference", "validation/pipeline", "validation/sweep")
+CODE_PARTS = ("nonlinear", "linear", "reference", "validation/pipeline")
+# the sweep's own modules that compute a record (the engine, ranking and table do not)
+SWEEP_FILES = ("space.py", "toml_text.py", "variant.py", "linear_stage.py", "nonlinear_stage.py")
 _SUFFIXES = (".py", ".toml")
 
 
@@ -52,6 +55,9 @@ def code_version() -> str:
                 h.update(b"\0")
                 h.update(p.read_bytes())
                 h.update(b"\0")
+    folder = Path(__file__).resolve().parent
+    for name in SWEEP_FILES:
+        h.update(f"sweep/{name}".encode() + b"\0" + (folder / name).read_bytes() + b"\0")
     return f"{software_version()}+src.{h.hexdigest()[:16]}"
 
 
