@@ -30,8 +30,9 @@ import os
 from pathlib import Path
 
 CODE_PARTS = ("nonlinear", "linear", "reference", "validation/pipeline")
-# the sweep's own modules that compute a record (the engine, ranking and table do not)
-SWEEP_FILES = ("space.py", "toml_text.py", "variant.py", "linear_stage.py", "nonlinear_stage.py")
+# the sweep's own modules that build a design's case and compute its record (the space parser,
+# engine, ranking and table do not: a design's content reaches the key through its case file)
+SWEEP_FILES = ("toml_text.py", "variant.py", "linear_stage.py", "nonlinear_stage.py")
 _SUFFIXES = (".py", ".toml")
 
 

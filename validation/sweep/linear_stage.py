@@ -90,16 +90,21 @@ class LinearRecord:
 
 def linear_screen(design, case) -> LinearRecord:
     """Stage 1 for `design` (a `space.Design`) on `case` (a `run.SweepCase`)."""
-    from tpjb.validation.sweep.variant import design_error, variant_case
+    from tpjb.reference import cases
+    from tpjb.validation.sweep.variant import design_error, variant_file
 
     t0 = time.perf_counter()
-    try:
-        with variant_case(design, case.base, case.text_of(design)) as (mc, _):
-            rec = screen_machine(mc.machine, case.screen, design.id)
-    except InputError as exc:
-        rec = LinearRecord(design=design.id, status="invalid", reason=design_error(exc))
-    except (SimulationError, np.linalg.LinAlgError, FloatingPointError) as exc:
-        rec = LinearRecord(design=design.id, status="failed", reason=f"{type(exc).__name__}: {exc}")
+    with variant_file(case.text_of(design)) as path:
+        try:
+            machine = cases.load(path).machine
+        except InputError as exc:     # the case parser rejects the design
+            machine = None
+            rec = LinearRecord(design=design.id, status="invalid", reason=design_error(exc))
+    if machine is not None:
+        try:
+            rec = screen_machine(machine, case.screen, design.id)
+        except (SimulationError, np.linalg.LinAlgError, FloatingPointError) as exc:
+            rec = LinearRecord(design=design.id, status="failed", reason=f"{type(exc).__name__}: {exc}")
     return _timed(rec, time.perf_counter() - t0)
 
 

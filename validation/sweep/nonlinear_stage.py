@@ -26,7 +26,10 @@ design's summary is the worst over its runs and bearings (largest peak pivot loa
 fraction, all jumps, smallest film). Records hold SI values.
 
 Checkpoints (`StartupSettings.checkpoint_dir`, `resume`) let an interrupted sweep continue a run
-where it stopped; they are run options, not inputs: they are not part of a record's identity.
+where it stopped (a finished run's checkpoint is removed: its record is what the sweep keeps);
+they are run options, not inputs: they are not part of a record's identity. An InputError while
+the design's case is read makes an "invalid" record; any other exception propagates (the engine
+reports it as an "error" record).
 """
 
 from __future__ import annotations
@@ -129,18 +132,20 @@ def _tuples(v):
 
 def startup_stage(design, case) -> StartupRecord:
     """Stage 2 for `design` (a `space.Design`) on `case` (a `run.SweepCase`)."""
-    from tpjb.validation.sweep.variant import design_error, variant_case
+    from tpjb.reference import cases
+    from tpjb.validation.sweep.variant import design_error, variant_file
 
     t0 = time.perf_counter()
     s = case.startup
-    try:
-        with variant_case(design, case.base, case.text_of(design)) as (mc, path):
-            names = tuple(sup.name for sup in mc.machine.bearings)
-            runs = tuple(_run(path, a, s, _checkpoint(s, case.key_of(design, "startup"), a))
-                         for a in s.amounts)
-        rec = summarise(design.id, names, runs)
-    except InputError as exc:
-        rec = StartupRecord(design=design.id, status="invalid", reason=design_error(exc))
+    with variant_file(case.text_of(design)) as path:
+        try:
+            names = tuple(sup.name for sup in cases.load(path).machine.bearings)
+        except InputError as exc:     # the case parser rejects the design
+            rec = StartupRecord(design=design.id, status="invalid", reason=design_error(exc))
+            return replace(rec, seconds=float(time.perf_counter() - t0))
+        runs = tuple(_run(path, a, s, _checkpoint(s, case.key_of(design, "startup"), a))
+                     for a in s.amounts)
+    rec = summarise(design.id, names, runs)
     return replace(rec, seconds=float(time.perf_counter() - t0))
 
 
@@ -163,10 +168,15 @@ def _run(path: str, amount: float, s: StartupSettings, checkpoint: str | None) -
         if part is None or part.rev_time.shape[0] < 3:
             n = 0 if part is None else len(part.bearings)
             nan = (math.nan,) * n
-            return RunRecord(amount, "stopped", exc.reason, math.nan, nan, nan, nan, nan,
-                             ((),) * n, nan, nan, nan, nan, (), ((),) * n, ((),) * n, ((),) * n)
-        return run_record(part, amount, s, "stopped", exc.reason)
-    return run_record(r, amount, s, "ok", "")
+            rec = RunRecord(amount, "stopped", exc.reason, math.nan, nan, nan, nan, nan,
+                            ((),) * n, nan, nan, nan, nan, (), ((),) * n, ((),) * n, ((),) * n)
+        else:
+            rec = run_record(part, amount, s, "stopped", exc.reason)
+    else:
+        rec = run_record(r, amount, s, "ok", "")
+    if checkpoint and os.path.isfile(checkpoint):
+        os.remove(checkpoint)       # the record holds what the sweep keeps (and is cached)
+    return rec
 
 
 def run_record(r, amount: float, s: StartupSettings, status: str, reason: str) -> RunRecord:

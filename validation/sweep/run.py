@@ -3,10 +3,10 @@
     SweepCase(base, screen, startup, code)       what every design of a sweep shares
     run_sweep(space, out=None, jobs=1, scheduler=None, stages=("linear", "startup"), ...) -> SweepResult
 
-Steps: (1) the space's designs (`space.Design`, base design first); each design's case is built
-and checked by the case parser here (`variant.check_design`), and one the parser rejects is an
-"invalid" linear record carrying the parser's message (reported and skipped); (2) the linear
-stage (`linear_stage.linear_screen`) for every valid design; (3) with "startup" in `stages`, the
+Steps: (1) the space's designs (`space.Design`, base design first); (2) the linear stage
+(`linear_stage.linear_screen`) for every design: its case is built and checked by the case parser
+in the worker, and one the parser rejects is an "invalid" record carrying the parser's message
+(reported, and skipped by the later steps); (3) with "startup" in `stages`, the
 nonlinear stage (`nonlinear_stage.startup_stage`) for the designs `ranking.select_for_startup`
 picks (the `top` passing the screen by the linear score, and the base design); (4) the ranking
 (`ranking.rank`) and the table (`table.rows`). With `out`, the records are cached in
@@ -21,16 +21,14 @@ from __future__ import annotations
 import dataclasses
 import functools
 import os
-import time
 from dataclasses import dataclass, field
 
 from tpjb.validation.sweep.cache import RecordCache, code_version, record_key
 from tpjb.validation.sweep.engine import evaluate
-from tpjb.validation.sweep.linear_stage import LinearRecord
 from tpjb.validation.sweep.ranking import rank, select_for_startup
 from tpjb.validation.sweep.table import rows as table_rows
 from tpjb.validation.sweep.table import write_csv, write_json
-from tpjb.validation.sweep.variant import BaseMachine, base_machine, check_design, variant_text
+from tpjb.validation.sweep.variant import BaseMachine, base_machine, variant_text
 
 
 @dataclass(frozen=True)
@@ -64,7 +62,7 @@ def _text(design, base: BaseMachine) -> str:
 class SweepResult:
     """A finished sweep: the space, its designs, the records by design id (`linear`, `startup`),
     the ranking, the table (`rows`, `units`), per-stage counts and times (`stages`: name ->
-    {"designs", "computed", "cached", "seconds"}), the base case's bearings (name -> Bearing),
+    {"designs", "computed", "cached", "seconds", and "invalid" for the linear stage}), the base case's bearings (name -> Bearing),
     the SweepCase, and the files written."""
 
     space: object
@@ -111,18 +109,12 @@ def run_sweep(space, out=None, *, jobs: int = 1, scheduler=None, stages=("linear
         cache_dir = os.path.join(os.fspath(out), "cache")
     cache = RecordCache(cache_dir)
     designs = space.designs()
-    t0 = time.perf_counter()
-    invalid = {d.id: check_design(d, case.base) for d in designs}
-    valid = [d for d in designs if not invalid[d.id]]
-    info = {"check": {"designs": len(designs), "invalid": len(designs) - len(valid),
-                      "seconds": time.perf_counter() - t0}}
-    ev = evaluate("linear", valid, case, jobs=jobs, scheduler=scheduler, cache=cache,
+    ev = evaluate("linear", designs, case, jobs=jobs, scheduler=scheduler, cache=cache,
                   progress=progress, on_record=on_record)
     linear = dict(ev.records)
-    linear.update({k: LinearRecord(design=k, status="invalid", reason=m) for k, m in invalid.items() if m})
-    linear = {k: linear[k] for k in sorted(linear)}
-    info["linear"] = {"designs": len(valid), "computed": ev.computed, "cached": ev.cached,
-                      "seconds": ev.seconds}
+    info = {"linear": {"designs": len(designs), "computed": ev.computed, "cached": ev.cached,
+                       "invalid": sum(1 for r in linear.values() if r.status == "invalid"),
+                       "seconds": ev.seconds}}
     startup = {}
     if "startup" in stages:
         chosen = select_for_startup(linear, rules, always)

@@ -321,8 +321,11 @@ def _axes(root: Table, bearings, all_bearings) -> tuple[Axis, ...]:
             raise a.error("parameter", a_raw, "either parameter + values, or levels")
         if has_p:
             param = a.string("parameter")
+            if param not in PARAMETERS and param not in SHORTHANDS:
+                raise a.error("parameter", param, "a design parameter, one of "
+                              + ", ".join(sorted(PARAMETERS) + sorted(SHORTHANDS)))
             name = a.string("name", param)
-            vals = _values(a, param) if param in PARAMETERS or param in SHORTHANDS else [BASE]
+            vals = _values(a, param)
             levels = [_entries(param, v, bearings, all_bearings, f"{a.key_path('values')}[{k}]",
                                root.source) for k, v in enumerate(vals)]
             labels = [_label(v) for v in vals]

@@ -1,0 +1,109 @@
+"""Design spaces: the built-in grid (size, order, the overlapping designs, the paper's alternate),
+ranges, shorthands and the errors a bad space file gets."""
+
+import dataclasses
+import math
+
+import pytest
+
+from tpjb.nonlinear.errors import InputError
+from tpjb.reference import cases
+from tpjb.reference.units import DEG, INCH, MIL
+from tpjb.validation.sweep.space import available_spaces, load_space
+from tpjb.validation.sweep.variant import base_machine, check_design, variant_case
+
+
+@pytest.fixture(scope="module")
+def space():
+    return load_space("compressor_redesign")
+
+
+def test_builtin_space_is_listed_and_has_144_designs_after_the_base(space):
+    assert "compressor_redesign" in dict(available_spaces())
+    designs = space.designs()
+    assert space.size == 144 and len(designs) == 145
+    assert designs[0].id == "base" and designs[0].overrides == ()
+    assert [d.id for d in designs[1:4]] == ["d0001", "d0002", "d0003"]
+    # the last axis (taper) varies fastest, the first (pad count) slowest
+    assert designs[2].levels == (0, 0, 0, 0, 0, 1) and designs[-1].levels == (1, 1, 2, 1, 2, 1)
+
+
+def test_overlapping_designs_are_exactly_the_five_pads_of_80_deg(space):
+    base = base_machine(space.machine)
+    rejected = {d.id for d in space.designs() if check_design(d, base)}
+    counted = set()
+    for d in space.designs():
+        count = d.si("impeller_end", "pad_count") or 5           # Table 3: 5 pads of 68 deg
+        arc = d.si("impeller_end", "pad_arc") or 68 * DEG
+        if count * arc >= 2 * math.pi:
+            counted.add(d.id)
+    assert len(counted) == 36 and rejected == counted
+    msg = check_design(next(d for d in space.designs() if d.id in counted), base)
+    assert "pads.arc" in msg and "do not overlap" in msg and "tpjb-design-" not in msg
+
+
+def test_the_papers_alternate_design_is_one_grid_point(space):
+    base = base_machine(space.machine)
+    paper = cases.load("compressor_alternate_bearings").bearings
+    hits = []
+    for d in space.designs():
+        if check_design(d, base):
+            continue
+        with variant_case(d, base) as (mc, _):
+            built = {s.name: s.bearing for s in mc.machine.bearings}
+        # the base case's coupling end has a pad tilt stop that Table 4's file does not
+        if all(dataclasses.replace(built[n], pad_stop_film=None) == paper[n] for n in paper):
+            hits.append(d.id)
+    assert hits == ["d0142"]
+
+
+def test_range_values_and_per_bearing_tables(tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text('''
+[space]
+name = "r"
+machine = "compressor_reduced"
+[[axis]]
+parameter = "set_clearance"
+values = { from = "4 mil", to = "6 mil", step = "0.5 mil" }
+[[axis]]
+parameter = "length"
+values = [{ impeller_end = "5 in" }, "4 in"]
+[[axis]]
+name = "edges"
+levels = ["base", { taper_arc = "5 deg", taper_depth = { coupling_end = "5 mil" } }]
+''')
+    s = load_space(str(f))
+    assert s.size == 5 * 2 * 2
+    c = [a for a in s.axes if a.name == "set_clearance"][0]
+    got = [lvl[0][3] for lvl in c.levels]
+    assert got == pytest.approx([x * MIL for x in (4, 4.5, 5, 5.5, 6)], rel=1e-12)
+    d = s.designs()[1 + 2 + 1]          # clearance 4 mil, length level 1, edges level 1
+    assert d.si("impeller_end", "length") == pytest.approx(4 * INCH, rel=1e-12)
+    assert d.si("coupling_end", "trailing_taper_depth") == pytest.approx(5 * MIL, rel=1e-12)
+    assert d.si("impeller_end", "trailing_taper_depth") is None
+    assert d.si("impeller_end", "leading_taper_arc") == pytest.approx(5 * DEG, rel=1e-12)
+    # a sub-grid keeps the chosen levels in order
+    r = s.restrict({"set_clearance": [4, 0]})
+    assert r.size == 2 * 2 * 2 and r.axes[0].labels[0].startswith("0.0001524")
+
+
+@pytest.mark.parametrize("body, field", [
+    ('[[axis]]\nparameter = "pad_size"\nvalues = [1]', "axis[0].parameter"),
+    ('[[axis]]\nparameter = "length"\nvalues = ["4 lbf"]', "axis[0].values[0]"),
+    ('[[axis]]\nparameter = "preload"\nvalues = [0.1]\n[[axis]]\nname = "p2"\nlevels = [{ preload = 0.2 }]',
+     "axis[1].parameter"),
+    ('[[axis]]\nparameter = "length"\nvalues = [{ thrust_end = "4 in" }]', "axis[0].values[0].thrust_end"),
+    ('[[axis]]\nparameter = "pivot_kind"\nvalues = ["hinge"]', "axis[0].values[0]"),
+])
+def test_bad_space_files_name_the_key(tmp_path, body, field):
+    f = tmp_path / "bad.toml"
+    f.write_text('[space]\nname = "b"\nmachine = "compressor_reduced"\n' + body + "\n")
+    with pytest.raises(InputError) as exc:
+        load_space(str(f))
+    assert exc.value.field.startswith(field), str(exc.value)
+
+
+def test_unknown_space_is_an_input_error():
+    with pytest.raises(InputError, match="compressor_redesign"):
+        load_space("no_such_space")
