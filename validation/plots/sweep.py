@@ -7,10 +7,10 @@ Each returns the path written (`figure.save`).
         startups [mil]; the Pareto front (layer 1 of the acceptable designs) joined by a line;
         designs that stopped or jumped drawn hollow; `marks` {design id: label} ringed and named
         (the base design, the paper's alternate). Rows: `tpjb.validation.sweep.table.rows`.
-    linear_tradeoff_figure(rows, path, marks=None)
+    linear_tradeoff_figure(rows, path, marks=None, min_log_dec=None)
         The screen's trade-off: linear score S = max F_dyn / W (x) against the least log decrement
-        (y), coloured by the minimum static film [mil], the gates drawn when given (`gates` of
-        the rows' units are not known here: `min_log_dec` argument), marks as above.
+        (y), coloured by the minimum static film [mil]; the stability gate drawn when
+        `min_log_dec` is given; marks as above.
     startup_curves_figure(record, path, title="")
         One design's startups (a `StartupRecord`): per bearing, the largest and smallest pivot load
         per speed bin [lbf] and the half peak-to-peak journal response [mil] against speed [rpm],
@@ -122,7 +122,11 @@ def startup_curves_figure(record, path, title: str = "") -> str:
         bottom.set_xlabel("speed [rpm]")
         for ax in (top, bottom):
             ax.grid(True, alpha=0.3)
-            ax.legend(fontsize=7)
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(fontsize=7)
+            else:
+                ax.text(0.5, 0.5, "no complete revolution recorded", transform=ax.transAxes,
+                        ha="center", color="0.4")
     if title:
         fig.suptitle(title, fontsize=9)
     return save(fig, path)

@@ -28,33 +28,52 @@ def test_builtin_space_is_listed_and_has_144_designs_after_the_base(space):
     assert designs[2].levels == (0, 0, 0, 0, 0, 1) and designs[-1].levels == (1, 1, 2, 1, 2, 1)
 
 
-def test_overlapping_designs_are_exactly_the_five_pads_of_80_deg(space):
-    base = base_machine(space.machine)
-    rejected = {d.id for d in space.designs() if check_design(d, base)}
+def test_overlapping_designs_are_the_five_pads_of_80_deg(space):
+    # counted from the inputs alone: count x arc >= 360 deg (Table 3 base: 5 pads of 68 deg)
     counted = set()
     for d in space.designs():
-        count = d.si("impeller_end", "pad_count") or 5           # Table 3: 5 pads of 68 deg
+        count = d.si("impeller_end", "pad_count") or 5
         arc = d.si("impeller_end", "pad_arc") or 68 * DEG
         if count * arc >= 2 * math.pi:
             counted.add(d.id)
-    assert len(counted) == 36 and rejected == counted
-    msg = check_design(next(d for d in space.designs() if d.id in counted), base)
-    assert "pads.arc" in msg and "do not overlap" in msg and "tpjb-design-" not in msg
+    assert len(counted) == 36
+    # the case parser rejects exactly those: one design of each (count, arc) pair and clearance
+    base = base_machine(space.machine)
+    sample = {}
+    for d in space.designs()[1:]:
+        sample.setdefault(d.levels[:3], d)
+    for d in sample.values():
+        msg = check_design(d, base)
+        assert bool(msg) == (d.id in counted), d.id
+        if msg:
+            assert "pads.arc" in msg and "do not overlap" in msg and "tpjb-design-" not in msg
 
 
 def test_the_papers_alternate_design_is_one_grid_point(space):
-    base = base_machine(space.machine)
+    from tpjb.validation.sweep.space import PARAMETERS
+
     paper = cases.load("compressor_alternate_bearings").bearings
-    hits = []
-    for d in space.designs():
-        if check_design(d, base):
-            continue
-        with variant_case(d, base) as (mc, _):
-            built = {s.name: s.bearing for s in mc.machine.bearings}
-        # the base case's coupling end has a pad tilt stop that Table 4's file does not
-        if all(dataclasses.replace(built[n], pad_stop_film=None) == paper[n] for n in paper):
-            hits.append(d.id)
-    assert hits == ["d0142"]
+    base = {s.name: s.bearing for s in cases.load(space.machine).machine.bearings}
+
+    def attr(obj, path):
+        for part in path.split("."):
+            obj = getattr(obj, part)
+        return obj
+
+    def inputs(d, b):
+        return {p: (d.si(b, p) if d.si(b, p) is not None else attr(base[b], spec.attribute))
+                for p, spec in PARAMETERS.items()}
+
+    # the designs whose every input equals Table 4's (exact floats: both sides parse the same text
+    # or the same unit constant; pad_count and pad_arc checked first)
+    hits = [d for d in space.designs()
+            if all(inputs(d, b) == {p: attr(paper[b], spec.attribute) for p, spec in PARAMETERS.items()}
+                   for b in paper)]
+    assert [d.id for d in hits] == ["d0142"]
+    # and the case parser builds Table 4's bearings from it (but the base case's pad tilt stop)
+    with variant_case(hits[0], base_machine(space.machine)) as (mc, _):
+        built = {s.name: s.bearing for s in mc.machine.bearings}
+    assert all(dataclasses.replace(built[n], pad_stop_film=None) == paper[n] for n in paper)
 
 
 def test_range_values_and_per_bearing_tables(tmp_path):

@@ -39,8 +39,11 @@ def test_a_design_changes_only_its_inputs_and_its_id_is_not_in_the_file():
         got = {s.name: s.bearing for s in mc.machine.bearings}
     old = {s.name: s.bearing for s in ref.bearings}
     assert got["impeller_end"] == old["impeller_end"]
-    assert got["coupling_end"] == dataclasses.replace(old["coupling_end"], set_clearance=6 * MIL,
-                                                      length=4.0 * INCH)
+    ce = got["coupling_end"]
+    # pint's conversion of "6 mil" and 6 x the exact constant agree to the last bit or so
+    assert abs(ce.set_clearance / (6 * MIL) - 1) < 1e-15 and abs(ce.length / (4 * INCH) - 1) < 1e-15
+    assert ce == dataclasses.replace(old["coupling_end"], set_clearance=ce.set_clearance, length=ce.length)
+    assert ce.set_clearance != old["coupling_end"].set_clearance and ce.length != old["coupling_end"].length
 
 
 def test_pivot_kind_change_and_invalid_taper():

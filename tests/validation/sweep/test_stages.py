@@ -1,0 +1,50 @@
+"""The startup stage on a short ramp: its record agrees with the run's own records (the
+per-step statistics bound the sampled ones), its curves with its summary, and the same record
+comes out of a worker process bit for bit."""
+
+import dataclasses
+import math
+
+import numpy as np
+
+from tpjb.validation.sweep.engine import evaluate
+from tpjb.validation.sweep.nonlinear_stage import startup_stage
+from tpjb.validation.sweep.run import sweep_case
+
+
+def _without_seconds(rec):
+    d = dataclasses.asdict(rec)
+    d.pop("seconds")
+    return repr(d)
+
+
+def test_startup_record_of_a_short_ramp(tiny_space):
+    from tpjb.validation.pipeline.machine_runs import startup_run
+    from tpjb.validation.sweep.variant import variant_file
+
+    case = sweep_case(tiny_space)
+    alt = tiny_space.designs()[1]
+    rec = startup_stage(alt, case)
+    assert rec.status == "ok", rec.reason
+    run = rec.runs[0]
+    s = case.startup
+    with variant_file(case.text_of(alt)) as path:
+        r = startup_run(path, s.amounts[0], s.start, s.end, s.rate, station=s.station, cells=s.cells,
+                        settle_time=s.settle_time)
+    for b in range(len(r.bearings)):
+        sl = r.pad_slice(b)
+        # statistics are taken at every step, the records at every 1/8 revolution: the per-step
+        # extremes bound the sampled ones (the last, cut revolution is left out of speed_response)
+        keep = r.t < r.rev_time[-1]
+        assert run.peak_pivot_load[b] >= r.pivot_load[keep][:, sl].max() * (1 - 1e-12)
+        assert run.min_film[b] <= r.h_min[:, sl].min() * (1 + 1e-12)
+        assert run.min_pivot_load[b] <= r.pivot_load[keep][:, sl].min() * (1 + 1e-12) + 1e-9
+        # the binned curves hold the same extremes
+        assert np.nanmax(run.curve_pivot_max[b]) == run.peak_pivot_load[b]
+        assert np.nanmax(run.curve_half_pp[b]) == run.peak_half_pp[b]
+        assert 0.0 <= run.unloaded_fraction[b] <= 1.0
+    assert rec.peak_pivot_load == max(run.peak_pivot_load) and rec.jumps == 0
+    assert math.isnan(run.stop_speed)
+    # the same record from a (spawned) worker process of the local pool
+    ev = evaluate("startup", [alt], case, jobs=1, progress=False)
+    assert _without_seconds(ev.records[alt.id]) == _without_seconds(rec)
