@@ -9,9 +9,11 @@ turns a case into a run, and the `tpjb` command.
 | `calibration/` | tools that choose inputs the sources do not give and write the case files from them |
 | `studies/`     | one module per study, grouped by subject (film, coefficients, rotor, transient, stability, compressor, sensitivity) |
 | `plots/`       | one figure writer and the figures, per subject; figures are drawn from results, never computed |
+| `sweep/`       | bearing redesign search: design spaces, staged evaluation (linear screen, startups), cache, local pool or Dask cluster, ranking |
 | `cli/`         | the `tpjb` command: parse, call pipeline / linear, write, plot; one module per group of subcommands |
 
 Dependencies inside the package point one way (tests/test_layering.py): `pipeline` and `calibration`
-use only the models and references; `studies` use those and `plots`; `cli` uses `registry`,
-`report`, `pipeline`, `plots` and the models, never a study's internals; `registry` imports no study.
+use only the models and references; `sweep` uses those and `pipeline`; `studies` use those,
+`sweep` and `plots`; `cli` uses `registry`,
+`report`, `pipeline`, `sweep`, `plots` and the models, never a study's internals; `registry` imports no study.
 """

@@ -12,6 +12,7 @@ code; `build_parser` discovers them (`cases` and `validate` first, the rest by n
 | `coefficients` | `tpjb coefficients`: reduced bearing coefficients against speed |
 | `rotor`        | `tpjb modes`, `critical-map`, `campbell`, `unbalance-response` |
 | `transient`    | `tpjb orbit`, `simulate`, `startup` |
+| `sweep`        | `tpjb sweep`: bearing redesign search over a design space, locally or on a Dask cluster |
 
 Bad input is an `InputError`: `main` prints it on one line and returns 2.
 """

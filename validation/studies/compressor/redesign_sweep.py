@@ -9,7 +9,8 @@ pool and on a Dask cluster?
 
 Runs. quick: a 16-design sub-grid (pad count 5 / 4 x arc 68 / 80 deg x clearance original / 6 mil
 x taper none / 5 deg x 5 mil, with the long pads and no preload of Table 4; 4 of them overlap),
-linear stage only, stability at 4500 and 6930 rpm, response at 2000, 4000 and 6300 rpm. full: the
+linear stage only, stability at 6930 rpm (the top of the range, where the base design's least
+log decrement is smallest), response at 3000, 5000 and 6300 rpm. full: the
 whole space with its own settings, both stages (the 8 best by the linear score and the base
 design started 500 -> 6930 rpm at 300 rpm/s with 20 oz in). Each is run twice from empty caches:
 a local pool of 2 processes, and a `distributed.LocalCluster` of 2 single-threaded worker
@@ -42,6 +43,7 @@ the score most drive the ranking).
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import tempfile
 import time
@@ -54,8 +56,8 @@ from tpjb.validation.registry import StudyResult, check, study
 SPACE = "compressor_redesign"
 QUICK_LEVELS = {"pad_count": [0, 1], "pad_arc": [0, 1], "clearance": [0, 2], "length": [1],
                 "preload": [1], "taper": [0, 1]}
-QUICK_STABILITY_RPM = (4500.0, 6930.0)
-QUICK_RESPONSE_RPM = (2000.0, 4000.0, 6300.0)
+QUICK_STABILITY_RPM = (6930.0,)
+QUICK_RESPONSE_RPM = (3000.0, 5000.0)
 JOBS = 2
 ROUTE_FIELDS = ("min_film", "power_loss", "least_log_dec", "least_log_dec_frequency",
                 "peak_response", "peak_dynamic_load", "rated_dynamic_load", "static_pivot_load")
@@ -153,7 +155,8 @@ def _local_cluster():
     from tpjb.validation.sweep.engine import SINGLE_THREAD_ENV
 
     return LocalCluster(n_workers=JOBS, threads_per_worker=1, processes=True,
-                        dashboard_address=None, env=dict(SINGLE_THREAD_ENV))
+                        dashboard_address=None, env=dict(SINGLE_THREAD_ENV),
+                        silence_logs=logging.ERROR)
 
 
 def _run_both(space, stages):
