@@ -6,7 +6,8 @@
 
 Routes. Without a scheduler, a `concurrent.futures.ProcessPoolExecutor` of `jobs` processes started
 with the "spawn" method (fresh interpreters, nothing inherited from this process but the
-environment). With `scheduler` (a `dask.distributed` scheduler address, a `distributed.Client` or a
+environment; a script that runs a sweep must therefore guard its entry point with
+``if __name__ == "__main__":``, as every spawn-started pool requires). With `scheduler` (a `dask.distributed` scheduler address, a `distributed.Client` or a
 `LocalCluster`), the same `run_task` calls are submitted to that cluster (`Client.submit`, one task
 per distinct record) and collected with `distributed.as_completed`. Dask is imported only then: the
 local route needs no cluster (`pip install tpjb[cluster]` adds dask.distributed).

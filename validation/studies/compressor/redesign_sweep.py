@@ -11,8 +11,9 @@ Runs. quick: a 16-design sub-grid (pad count 5 / 4 x arc 68 / 80 deg x clearance
 x taper none / 5 deg x 5 mil, with the long pads and no preload of Table 4; 4 of them overlap),
 linear stage only, stability at 6930 rpm (the top of the range, where the base design's least
 log decrement is smallest), response at 3000, 5000 and 6300 rpm. full: the
-whole space with its own settings, both stages (the 8 best by the linear score and the base
-design started 500 -> 6930 rpm at 300 rpm/s with 20 oz in). Each is run twice from empty caches:
+whole space with its own settings, both stages (the 8 best by the linear score, the base design
+and the paper's alternate design started 500 -> 6930 rpm at 300 rpm/s with 20 oz in: the last two
+whatever their screen, to compare against). Each is run twice from empty caches:
 a local pool of 2 processes, and a `distributed.LocalCluster` of 2 single-threaded worker
 processes (`tpjb.validation.sweep.engine`).
 
@@ -83,20 +84,35 @@ def quick_space():
     return dataclasses.replace(space, screen=screen)
 
 
-def alternate_designs(result) -> list[str]:
-    """Ids of the designs whose bearings equal the paper's alternate bearings (module docstring)."""
+def alternate_designs(space) -> list[str]:
+    """Ids of the designs whose built bearings equal the paper's alternate bearings (module
+    docstring). Candidates first by their inputs (each parameter's value, the design's or the base
+    case's, equal to the paper's bearing attribute; a design that differs in one cannot build equal
+    bearings), then confirmed by building the candidate's case."""
     from tpjb.reference import cases
-    from tpjb.validation.sweep.variant import variant_case
+    from tpjb.validation.sweep.space import PARAMETERS
+    from tpjb.validation.sweep.variant import base_machine, variant_case
 
     paper = cases.load("compressor_alternate_bearings").bearings
+    base = {s.name: s.bearing for s in cases.load(space.machine).machine.bearings}
+
+    def attr(obj, path):
+        for part in path.split("."):
+            obj = getattr(obj, part)
+        return obj
+
+    def same_inputs(d, b):
+        return all((d.si(b, p) if d.si(b, p) is not None else attr(base[b], spec.attribute))
+                   == attr(paper[b], spec.attribute) for p, spec in PARAMETERS.items())
+
     found = []
-    base = result.case.base
-    for d in result.designs:
-        if result.linear[d.id].status == "invalid":
+    flat = base_machine(space.machine)
+    for d in space.designs():
+        if not all(b in base and same_inputs(d, b) for b in paper):
             continue
-        with variant_case(d, base) as (mc, _):
+        with variant_case(d, flat) as (mc, _):
             built = {s.name: s.bearing for s in mc.machine.bearings}
-        if all(dataclasses.replace(built[n], pad_stop_film=None, lubricant=paper[n].lubricant)
+        if all(dataclasses.replace(built[n], pad_stop_film=None)
                == paper[n] for n in paper):
             found.append(d.id)
     return found
@@ -159,19 +175,19 @@ def _local_cluster():
                         silence_logs=logging.ERROR)
 
 
-def _run_both(space, stages):
+def _run_both(space, stages, always):
     from tpjb.validation.sweep.run import run_sweep
     from tpjb.validation.sweep.table import csv_text
 
     times = {}
     with tempfile.TemporaryDirectory(prefix="tpjb-sweep-local-") as d1:
         t0 = time.perf_counter()
-        local = run_sweep(space, d1, jobs=JOBS, stages=stages, progress=False)
+        local = run_sweep(space, d1, jobs=JOBS, stages=stages, progress=False, always=always)
         times["local"] = time.perf_counter() - t0
     with tempfile.TemporaryDirectory(prefix="tpjb-sweep-dask-") as d2, _local_cluster() as cluster:
         t0 = time.perf_counter()
         dask = run_sweep(space, d2, scheduler=cluster.scheduler_address, stages=stages,
-                         progress=False)
+                         progress=False, always=always)
         times["dask"] = time.perf_counter() - t0
     return local, dask, times, csv_text(local.rows, local.units) != csv_text(dask.rows, dask.units)
 
@@ -203,13 +219,14 @@ def run(quick: bool = False) -> StudyResult:
 
     space = quick_space() if quick else load_space(SPACE)
     stages = ("linear",) if quick else ("linear", "startup")
-    local, dask, times, csv_differs = _run_both(space, stages)
+    alts = alternate_designs(space)
+    alt = alts[0] if alts else None
+    # the base design and the paper's design are started whatever their screen (for comparison)
+    local, dask, times, csv_differs = _run_both(space, stages, ("base",) + tuple(alts))
     mismatch = sum(1 for a, b in zip(local.rows, dask.rows) if not same_rows([a], [b]))
     mismatch += abs(len(local.rows) - len(dask.rows))
     invalid = sum(1 for r in local.linear.values() if r.status == "invalid")
     expected = expected_invalid(space, local.base_bearings)
-    alts = alternate_designs(local)
-    alt = alts[0] if alts else None
     direct = screen_machine(cases.load("compressor_alternate").machine, space.screen)
     diff = route_difference(local.linear[alt], direct) if alt else math.inf
     row = local.row(alt) if alt else {}
