@@ -60,5 +60,12 @@ def test_pivot_kind_change_and_invalid_taper():
                          ("impeller_end", "leading_taper_depth", "5 mil"))
     msg = check_design(long_taper, base)
     assert "leading_taper.arc" in msg and "half the pad arc" in msg
-    no_socket = _design("s", ("impeller_end", "pivot_radius", "0.6 in"))      # socket 0.51 in
-    assert "socket_radius" in check_design(no_socket, base)
+    # the base pivots are spheres on a flat: a ball-in-socket design needs a socket larger than its ball
+    tight = _design("s", ("impeller_end", "pivot_kind", "ball_socket"),
+                    ("impeller_end", "pivot_radius", "0.6 in"),
+                    ("impeller_end", "pivot_socket_radius", "0.51 in"))
+    assert "socket_radius" in check_design(tight, base)
+    socket = _design("b", ("impeller_end", "pivot_kind", "ball_socket"),
+                     ("impeller_end", "pivot_radius", "0.6 in"),
+                     ("impeller_end", "pivot_socket_radius", "0.63 in"))
+    assert check_design(socket, base) == ""
