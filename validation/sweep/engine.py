@@ -150,10 +150,9 @@ def evaluate(stage: str, designs, case, *, jobs: int = 1, scheduler=None, execut
     designs: `space.Design`s; case: the `run.SweepCase`; jobs: local worker processes; scheduler:
     Dask scheduler address / Client / cluster (None: local); executor: an existing
     concurrent.futures executor to use instead of a new local pool; cache: a `cache.RecordCache`
-    (None: no cache); on_record(record): called in this process for each computed record, after
+    (None: no cache); progress: show the count of designs done on stderr
+    (`tpjb.validation.progress`: a bar on a terminal, plain lines in a log); on_record(record): called in this process for each computed record, after
     it is cached (an exception raised there interrupts the evaluation, as Ctrl-C would)."""
-    from tqdm import tqdm
-
     _, kind = stage_function(stage)
     t0 = time.perf_counter()
     designs = sorted(designs, key=lambda d: d.id)
@@ -171,8 +170,7 @@ def evaluate(stage: str, designs, case, *, jobs: int = 1, scheduler=None, execut
         else:
             todo.append((key, group))
     cached = len(records)
-    bar = tqdm(total=len(designs), initial=cached, desc=f"{stage} stage", unit="design",
-               disable=not progress, file=sys.stderr)
+    bar = _progress(len(designs), cached, stage) if progress else _NoProgress()
 
     def collect(key, rec):
         if rec.status != "error" and cache is not None:
@@ -193,6 +191,25 @@ def evaluate(stage: str, designs, case, *, jobs: int = 1, scheduler=None, execut
     ordered = {k: records[k] for k in sorted(records)}
     return Evaluation(stage, ordered, computed=len(designs) - cached, cached=cached,
                       seconds=time.perf_counter() - t0, keys=keys)
+
+
+class _NoProgress:
+    def update(self, n: int = 1) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+def _progress(total: int, cached: int, stage: str):
+    """The project's progress display over designs (a bar on a terminal, plain lines in a log),
+    the cached records counted as done."""
+    from tpjb.validation.progress import bar
+
+    shown = bar(total, desc=f"{stage} stage", unit="designs", stream=sys.stderr)
+    if cached:
+        shown.update(cached)
+    return shown
 
 
 def _on_pool(stage, todo, case, jobs, executor, collect) -> None:
