@@ -18,19 +18,25 @@ def _without_seconds(rec):
     return repr(d)
 
 
-def test_startup_record_of_a_short_ramp(tiny_space):
-    from tpjb.validation.pipeline.machine_runs import startup_run
-    from tpjb.validation.sweep.variant import variant_file
+def test_startup_record_of_a_short_ramp(tiny_space, monkeypatch):
+    from tpjb.validation.pipeline import machine_runs
 
+    # the run the stage makes, kept to compare its record with (one ramp, not two)
+    runs = []
+    startup_run = machine_runs.startup_run
+
+    def keep(*args, **kwargs):
+        runs.append(startup_run(*args, **kwargs))
+        return runs[-1]
+
+    monkeypatch.setattr(machine_runs, "startup_run", keep)
     case = sweep_case(tiny_space)
     alt = tiny_space.designs()[1]
     rec = startup_stage(alt, case)
+    monkeypatch.undo()
     assert rec.status == "ok", rec.reason
-    run = rec.runs[0]
-    s = case.startup
-    with variant_file(case.text_of(alt)) as path:
-        r = startup_run(path, s.amounts[0], s.start, s.end, s.rate, station=s.station, cells=s.cells,
-                        settle_time=s.settle_time)
+    assert len(runs) == 1 == len(rec.runs)
+    run, r = rec.runs[0], runs[0]
     for b in range(len(r.bearings)):
         sl = r.pad_slice(b)
         # statistics are taken at every step, the records at every 1/8 revolution: the per-step
