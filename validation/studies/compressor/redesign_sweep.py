@@ -263,7 +263,9 @@ def run(quick: bool = False) -> StudyResult:
     where = (f"the paper's alternate design {alt} ranks {row.get('rank')} of {n_ranked} "
              f"({'final' if not quick else 'linear screen'} ranking)") if alt else \
         "the paper's alternate design is not in the space"
+    read = [space.machine, "compressor_alternate", "compressor_alternate_bearings"]
     return StudyResult("redesign-sweep", passed, metrics, tolerances, table, targets=targets,
+                       cases=read,
                        data=RedesignSweep(local.rows, {"base": "base (Table 3)", **({alt: "paper's alternate"} if alt else {})},
                                           space.rules.min_log_dec, bool(local.startup)),
                        message=f"{msg}; {where}; local {times['local']:.0f} s, "
