@@ -5,11 +5,12 @@ read types and errors from nonlinear), linear uses nonlinear only, validation us
 
 Inside validation: the pipeline uses only the models and references; the calibration tools use
 the models, references and the pipeline (they evaluate the evidence with the same runs the studies
-make; the pipeline never imports them); neither uses a study, plot, command or the registry; plots
-draw results and never import a study; the command line imports no study internals (only the
-registry, the report, the provenance, the progress display, the pipeline, the plots and the
-models); the registry imports no study (it discovers them); the progress display imports nothing
-of tpjb.
+make; the pipeline never imports them); neither uses a study, plot, command or the registry; the
+sweep engine uses the models, references, the pipeline and the progress display (no study, plot,
+command or registry); plots draw results and never import a study; the command line imports no
+study internals (only the registry, the report, the provenance, the progress display, the
+pipeline, the sweep engine, the plots and the models); the registry imports no study (it discovers
+them); the progress display imports nothing of tpjb.
 """
 
 import ast
@@ -32,7 +33,10 @@ VALIDATION_ALLOWED = {
     "plots": MODELS | {"tpjb.validation.plots"},
     "cli": MODELS | {"tpjb.validation.cli", "tpjb.validation.registry", "tpjb.validation.report",
                      "tpjb.validation.pipeline", "tpjb.validation.plots",
-                     "tpjb.validation.progress", "tpjb.validation.provenance"},
+                     "tpjb.validation.progress", "tpjb.validation.provenance",
+                     "tpjb.validation.sweep"},
+    "sweep": MODELS | {"tpjb.validation.sweep", "tpjb.validation.pipeline",
+                       "tpjb.validation.progress"},
     # the studies package only, to discover its modules; the error type of bad extras
     "registry.py": {"tpjb.validation.studies", "tpjb.nonlinear.errors"},
     "report.py": MODELS | {"tpjb.validation.registry", "tpjb.validation.provenance"},
@@ -40,7 +44,8 @@ VALIDATION_ALLOWED = {
     "progress.py": set(),
     "studies": MODELS | {"tpjb.validation.studies", "tpjb.validation.registry",
                          "tpjb.validation.pipeline", "tpjb.validation.calibration",
-                         "tpjb.validation.plots", "tpjb.validation.progress"},
+                         "tpjb.validation.plots", "tpjb.validation.progress",
+                         "tpjb.validation.sweep"},
 }
 
 
