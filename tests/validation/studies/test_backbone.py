@@ -130,3 +130,32 @@ def test_pad_forces_on_the_journal_add_up_to_the_recorded_film_force():
     _, g = bb.pad_journal_forces(r, system, 36)
     ff = r.film_force[-36:, 0] + 1j * r.film_force[-36:, 1]
     assert np.max(np.abs(g.sum(axis=1) - ff)) < 1e-12 * np.max(np.abs(ff))
+
+
+def test_sweep_stops_at_the_first_orbit_that_is_not_periodic(monkeypatch):
+    """A load whose orbit does not settle within the revolution budget ends the sweep there: it is
+    reported (message and load), not measured, and the orbits before it are kept. The orbit solver
+    is replaced by one that reports the second load as not periodic; everything else is the real
+    sweep on the Table-1 bearing."""
+    from tpjb.validation.studies.transient import backbone as bb
+
+    real = bb.periodic_orbit
+    calls = []
+
+    def orbit(system, y, tol, rtol, samples):
+        calls.append(system)
+        r = real(system, y, tol, rtol, samples)
+        if len(calls) == 2:
+            r.metadata["periodic"] = False
+            r.metadata["message"] = "not periodic after 8 revolutions (stub)"
+        return r
+
+    monkeypatch.setattr(bb, "periodic_orbit", orbit)
+    spec = bb.BEARINGS[0]
+    curve = bb.sweep(spec, bb.READINGS[0], targets=(0.005, 0.01, 0.5))
+    assert len(calls) == 2 and len(curve.points) == 1
+    assert curve.not_periodic.startswith("no periodic orbit at target 1 % C_b")
+    assert curve.not_periodic_load > 0 and curve.contact is None
+    metrics, tolerances = {}, {}
+    bb._metrics(curve, metrics, tolerances)
+    assert metrics[f"not_periodic_load_table1_{bb.READINGS[0].name}"] == curve.not_periodic_load

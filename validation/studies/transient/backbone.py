@@ -26,7 +26,10 @@ the revolution map extrapolated between chunks of revolutions (`periodic_orbits`
 coupling end, whose half-speed whirl mode has a damping ratio of 0.02). The integrator's error
 target scales with the orbit: rtol = `RTOL_REL` x target within [1e-6, 1e-5] (rtol is relative to
 C_b). The sweep stops at the first film contact (h <= 0: run_orbit's SimulationError), reported
-with its load. A reading whose linearised bearing-only system (pad-DOF K, C, M plus the journal
+with its load, and at the first load whose orbit does not become periodic within the revolution
+budget (a nonsynchronous whirl that persists or grows at that amplitude, e.g. on a bearing whose
+linear half-speed whirl is only just damped: the coupling end read with the literal film, damping
+ratio 0.003), reported with its load and last orbit change; the orbits before it are measured. A reading whose linearised bearing-only system (pad-DOF K, C, M plus the journal
 mass) has a mode with negative damping is not swept: it has no stable synchronous orbit to
 measure (its whirl is the subject of study `instability-growth`); the least damping ratio is
 reported for every reading.
@@ -120,7 +123,8 @@ Linear limit and judged metrics
   <= 1e-3: over one period of a periodic orbit the journal's momentum returns to its value, so the
   mean film force carries exactly the static load (the rotating load averages out over the
   phase-locked samples).
-An unswept (linearly unstable) reading is judged on ``closed_form`` only. Reported: the least
+An unswept (linearly unstable) reading, or one whose smallest orbit is already not periodic, is
+judged on ``closed_form`` only. Reported: the least
 damping ratio, K_eff / C_eff at the smallest and largest orbit and their ratio, the largest orbit
 reached and the load of the first contact (NaN if none).
 quick: all three bearings, targets 0.5 %, 1 %, 50 %, readings "built-in" and "sphere-0.5in".
@@ -450,6 +454,8 @@ class BackboneCurve:
     points: list = field(default_factory=list)
     contact: str | None = None
     contact_load: float = math.nan
+    not_periodic: str | None = None
+    not_periodic_load: float = math.nan
     limit: tuple | None = None
     unstable: str | None = None
     seconds: float = 0.0
@@ -494,6 +500,11 @@ def sweep(spec: BearingSpec, reading: Reading, targets=TARGETS) -> BackboneCurve
         except SimulationError as exc:
             curve.contact = exc.reason
             curve.contact_load = F_u
+            break
+        if not r.metadata["periodic"]:
+            curve.not_periodic = (f"no periodic orbit at target {100 * target:.3g} % C_b: "
+                                  f"{r.metadata['message']}")
+            curve.not_periodic_load = F_u
             break
         curve.points.append(measure(r, system, target, SAMPLES))
         y = r.state[-1].copy()
@@ -547,7 +558,8 @@ def _rows(curve: BackboneCurve) -> list[dict]:
                  "linear_C_eff_lbf_s_in": lin.Z.imag / lin.speed / LBF_S_PER_IN,
                  "linear_backward_ratio": abs(lin.r_b) / abs(lin.r_f),
                  "orbits_reached": len(curve.points), "contact": curve.contact,
-                 "contact_load_lbf": curve.contact_load / LBF, "seconds": curve.seconds})
+                 "contact_load_lbf": curve.contact_load / LBF, "not_periodic": curve.not_periodic,
+                 "not_periodic_load_lbf": curve.not_periodic_load / LBF, "seconds": curve.seconds})
     return rows
 
 
@@ -559,7 +571,9 @@ def _metrics(curve: BackboneCurve, metrics: dict, tolerances: dict) -> None:
     tolerances[f"closed_form_{tag}"] = CLOSED_FORM_TOL
     metrics[f"least_damping_{tag}"] = lin.least_damping
     pts = curve.points
-    if curve.unstable:                      # nothing periodic to judge (module docstring)
+    metrics[f"contact_load_{tag}"] = curve.contact_load
+    metrics[f"not_periodic_load_{tag}"] = curve.not_periodic_load
+    if curve.unstable or not pts:           # nothing periodic to judge (module docstring)
         return
     metrics[f"periodicity_{tag}"] = max((p.periodicity for p in pts), default=math.nan)
     tolerances[f"periodicity_{tag}"] = PERIODIC_TOL
@@ -591,7 +605,6 @@ def _metrics(curve: BackboneCurve, metrics: dict, tolerances: dict) -> None:
         metrics[f"C_eff_large_{tag}"] = c[j]
         metrics[f"K_ratio_{tag}"] = k[j] / k[i]
         metrics[f"orbit_max_{tag}"] = o[j]
-    metrics[f"contact_load_{tag}"] = curve.contact_load
 
 
 def backbone(quick: bool = False) -> BackboneData:
