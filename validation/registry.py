@@ -2,7 +2,8 @@
 
 A study module below `tpjb.validation.studies` registers its function with
 `@study(name, summary, plot=None)`. The function takes `quick: bool` (a fast version for the default
-test run and `tpjb validate --quick`) and returns a StudyResult. `passed` must be decided by
+test run and `tpjb validate --quick`), optionally `output_dir` and `jobs` (see `run_study`), and
+returns a StudyResult. `passed` must be decided by
 comparing every metric against its tolerance inside the study (`check`), and the reasons for each
 tolerance stated in the study's docstring. `available()` imports every module below `studies/`
 (and nothing else) and lists what registered; `run_study` runs one, turning a crash into a failed
@@ -12,6 +13,7 @@ result with status "error".
 from __future__ import annotations
 
 import importlib
+import inspect
 import math
 import pkgutil
 import time
@@ -33,8 +35,10 @@ class StudyResult:
     reason; status: "passed", "failed" (a metric outside its tolerance) or "error" (the study
     raised; message holds the traceback), derived from `passed` unless given; seconds: wall time;
     data: the study's own typed result (a dataclass of the study module) that its figures are drawn
-    from, None for studies whose figures read `table`. `to_dict()` is the JSON form (`tpjb validate
-    --json`); `data` is not part of it (the table carries the same numbers).
+    from, None for studies whose figures read `table`; checks: a study's judgements of published
+    qualitative statements (dicts {name, statement, verdict, numbers, reason}), which do not
+    decide `passed`. `to_dict()` is the JSON form (`tpjb validate --json`); `data` is not part of
+    it (the table carries the same numbers).
     """
 
     name: str
@@ -48,6 +52,7 @@ class StudyResult:
     targets: dict[str, float] = field(default_factory=dict)
     status: str = ""
     data: object = field(default=None, repr=False, compare=False)
+    checks: list = field(default_factory=list)
 
     def __post_init__(self):
         if not self.status:
@@ -68,6 +73,7 @@ class StudyResult:
             "message": self.message,
             "table": self.table,
             "figures": list(self.figures),
+            "checks": list(self.checks),
         })
 
 
@@ -125,14 +131,18 @@ def available() -> dict[str, Study]:
     return dict(sorted(_REGISTRY.items()))
 
 
-def run_study(name: str, quick: bool = False) -> StudyResult:
-    """Run one study; an exception becomes a failed result carrying the error text."""
+def run_study(name: str, quick: bool = False, **options) -> StudyResult:
+    """Run one study; an exception becomes a failed result carrying the error text. `options`
+    (e.g. output_dir: a folder the study may keep its run files in; jobs: parallel processes) go
+    to the studies whose function takes them by name, and are left out for the others."""
     studies = available()
     if name not in studies:
         raise KeyError(f"unknown study {name!r}; known: {', '.join(studies)}")
+    params = inspect.signature(studies[name].func).parameters
+    given = {k: v for k, v in options.items() if k in params}
     t0 = time.perf_counter()
     try:
-        result = studies[name].func(quick=quick)
+        result = studies[name].func(quick=quick, **given)
     except Exception as exc:  # a crash is an honest FAIL, reported with its reason
         result = StudyResult(name=name, passed=False, status="error",
                              message=f"error: {type(exc).__name__}: {exc}\n{traceback.format_exc()}")

@@ -1,6 +1,7 @@
 """`tpjb validate`: run the registered studies (`tpjb.validation.registry`), print each verdict
 and its metrics with targets and tolerances, and optionally write the results as JSON and the
-Markdown report (`tpjb.validation.report`). Exit code 1 when a study fails, 2 for an unknown study.
+Markdown report (`tpjb.validation.report`). The report folder and `--jobs` are passed to the
+studies that take them (`run_study` options: a study keeps its run files below the report folder). Exit code 1 when a study fails, 2 for an unknown study.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ def _cmd_validate(args) -> int:
     to_stdout_json = args.json == "-"
     log = sys.stderr if to_stdout_json else sys.stdout
     for name in names:
-        r = registry.run_study(name, quick=args.quick)
+        r = registry.run_study(name, quick=args.quick, output_dir=args.report, jobs=args.jobs)
         results.append(r)
         verdict = "PASS" if r.passed else "FAIL"
         print(f"{verdict}  {name:26s} {r.seconds:7.1f} s  {r.message.splitlines()[0] if r.message else ''}",
@@ -65,4 +66,7 @@ def register(subparsers) -> None:
     p.add_argument("--json", metavar="PATH|-", help="write results as JSON ('-' for stdout)")
     p.add_argument("--report", metavar="DIR",
                    help="write a Markdown report with figures to DIR/report.md")
+    p.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="parallel processes for studies that run many transients "
+                        "(default: the cores)")
     p.set_defaults(func=_cmd_validate)

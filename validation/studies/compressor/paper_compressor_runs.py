@@ -1,0 +1,442 @@
+"""The runs of study `paper-compressor`: what each run is, where its file goes, whether a file on
+disk still belongs to the current inputs, and running many of them in parallel processes.
+
+A job is one of
+
+* `RunSpec` (kind "startup" or "steady"): a machine transient through the pipeline
+  (`tpjb.validation.pipeline.machine_runs.startup_run` / `steady_run`), written to its own result
+  file; `execute` returns a `RunOutcome`;
+* `LinearJob`: the linear pad-DOF synchronous response of a configuration to a unit unbalance
+  (`tpjb.linear.padded_system.unbalance_response_pad_dofs`), returns a `LinearResponse`;
+* `Linear1987Job`: the study `compressor-linear-1987` (its own StudyResult).
+
+Result files (one per RunSpec, `<folder>/<kind>_<case>_<amount>ozin.npz`, `MachineResult.save`:
+written atomically) carry `metadata["paper_compressor"]` = {key, parameters, code, case_files,
+outcome ("completed" | "stopped"), reason, wall_s}. The key is the sha256 of
+
+* the text of every file the case is read from (the case file, the files it extends, its bearing
+  file and the files that one extends),
+* the run parameters (`RunSpec.parameters`: kind, case, unbalance, station, speeds, rate,
+  revolutions, film cells, settle time, modal cut-off factor),
+* the code version (`code_version`: tpjb's version and the sha256 of the source of every package a
+  run executes: tpjb.nonlinear, tpjb.linear, tpjb.reference, tpjb.validation.pipeline and this
+  module; a change of the study's post-processing or plots does not invalidate a run).
+
+A file whose key equals the spec's key is reused instead of run, a stopped run's file as well (the
+stop follows from the same inputs). A startup writes a checkpoint `<stem>.checkpoint-<key12>.npz`
+after every twentieth of its ramp; a rerun with the same key continues it (the pipeline's
+`resume`), one with another key deletes it and starts afresh; the checkpoint is deleted once the
+result file is written. Steady runs (about a second of simulated time) keep no checkpoint: an
+interrupted one is run again.
+
+`JobPool(folder, n_jobs, log)` (and `run_jobs(jobs, folder, n_jobs, log)`) runs jobs in a `ProcessPoolExecutor` with the 'spawn'
+context (no fork of a process that holds numba and BLAS thread pools) whose workers are spawned
+with OPENBLAS_NUM_THREADS = OMP_NUM_THREADS = MKL_NUM_THREADS = NUMBA_NUM_THREADS = 1 (one core
+each: the parallelism is across runs), in the calling process when n_jobs == 1; it writes one line
+per finished job to `log` and returns the results in the order the jobs were given, never in the
+order they finished.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import glob
+import hashlib
+import json
+import math
+import os
+import sys
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from tpjb.nonlinear.errors import InputError, SimulationError
+from tpjb.reference.units import OZ_IN
+
+KINDS = ("startup", "steady")
+OUTCOMES = ("completed", "stopped", "error")
+SINGLE_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
+                           "NUMBA_NUM_THREADS")
+# packages whose source decides what a run computes (module docstring: the code version)
+_RUN_CODE = ("tpjb.nonlinear", "tpjb.linear", "tpjb.reference", "tpjb.validation.pipeline")
+
+
+# ---- inputs and their fingerprint ---------------------------------------------------------------
+def case_files(case: str) -> list[str]:
+    """Every file a machine case is read from: the case file, the files it extends (nearest
+    first), its bearing file and the files that one extends."""
+    from tpjb.reference import cases
+
+    c = cases.load(case)
+    files = [c.source, *c.bases]
+    if getattr(c, "bearing_source", "") and c.bearing_source not in files:
+        _, src, bases = cases.read_chain(c.bearing_source)
+        files += [f for f in (src, *bases) if f not in files]
+    return [str(f) for f in files]
+
+
+def _sha256_files(paths) -> str:
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(os.fspath(p).encode())
+        h.update(b"\0")
+        h.update(Path(p).read_bytes())
+        h.update(b"\0")
+    return h.hexdigest()
+
+
+_CODE_VERSION: dict | None = None
+
+
+def code_version() -> dict:
+    """{"tpjb": installed version, "source_sha256": sha256 of the .py sources of the packages a
+    run executes (module docstring), file names included}; computed once per process."""
+    global _CODE_VERSION
+    if _CODE_VERSION is None:
+        import importlib
+
+        from tpjb.nonlinear.results import software_version
+
+        files = []
+        for name in _RUN_CODE:
+            pkg = importlib.import_module(name)
+            for folder in pkg.__path__:
+                files += sorted(glob.glob(os.path.join(folder, "*.py")))
+        files.append(__file__)
+        h = hashlib.sha256()
+        for f in files:
+            h.update(os.path.basename(f).encode())
+            h.update(Path(f).read_bytes())
+        _CODE_VERSION = {"tpjb": software_version(), "source_sha256": h.hexdigest()}
+    return dict(_CODE_VERSION)
+
+
+def content_key(parameters: dict, files) -> str:
+    """sha256 of the case files' text, the run parameters (JSON, sorted keys) and the code
+    version: the identity of a run's result (module docstring)."""
+    h = hashlib.sha256()
+    h.update(_sha256_files(files).encode())
+    h.update(json.dumps(parameters, sort_keys=True).encode())
+    h.update(json.dumps(code_version(), sort_keys=True).encode())
+    return h.hexdigest()
+
+
+# ---- machine runs -------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class RunSpec:
+    """One machine run of the study (SI). kind "startup": ramp start -> end [rad/s] at `rate`
+    [rad/s^2]; kind "steady": constant `speed` [rad/s] for `revolutions`. config: machine case
+    name or path; amount: unbalance [kg m] at `station`; cells: film cells per pad (None: the
+    case's); settle_time [s]: longest settle to the static equilibrium."""
+
+    kind: str
+    config: str
+    amount: float
+    station: str
+    start: float = 0.0
+    end: float = 0.0
+    rate: float = 0.0
+    speed: float = 0.0
+    revolutions: int = 0
+    cells: int | None = None
+    settle_time: float = 3.0
+
+    def __post_init__(self):
+        if self.kind not in KINDS:
+            raise InputError("kind", self.kind, f"one of {KINDS}")
+        if not self.amount >= 0.0:
+            raise InputError("amount", self.amount, "an unbalance >= 0 kg m")
+        if self.kind == "startup" and not (self.start > 0 and self.end > self.start
+                                           and self.rate > 0):
+            raise InputError("start, end, rate", (self.start, self.end, self.rate),
+                             "0 < start < end [rad/s] and rate > 0 [rad/s^2]")
+        if self.kind == "steady" and not (self.speed > 0 and self.revolutions >= 1):
+            raise InputError("speed, revolutions", (self.speed, self.revolutions),
+                             "speed > 0 rad/s and at least one revolution")
+
+    @property
+    def amount_oz_in(self) -> float:
+        return self.amount / OZ_IN
+
+    def label(self) -> str:
+        """e.g. 'startup compressor_alternate 5 oz in'."""
+        return f"{self.kind} {Path(self.config).stem} {self.amount_oz_in:g} oz in"
+
+    def stem(self) -> str:
+        """File name stem: <kind>_<case>_<amount>ozin."""
+        return f"{self.kind}_{Path(self.config).stem}_{self.amount_oz_in:g}ozin"
+
+    def parameters(self) -> dict:
+        """The run's parameters as JSON types (part of its content key)."""
+        from tpjb.validation.pipeline.machine_runs import MACHINE_CUTOFF_FACTOR
+
+        p = dataclasses.asdict(self)
+        p["cutoff_factor"] = MACHINE_CUTOFF_FACTOR
+        if self.kind == "startup":
+            for k in ("speed", "revolutions"):
+                p.pop(k)
+        else:
+            for k in ("start", "end", "rate"):
+                p.pop(k)
+        return p
+
+    def key(self) -> str:
+        return content_key(self.parameters(), case_files(self.config))
+
+    def execute(self, folder) -> "RunOutcome":
+        return execute_run(self, folder)
+
+
+@dataclass(frozen=True)
+class RunOutcome:
+    """What became of a RunSpec: path of its result file ('' when none was written), status
+    "completed" | "stopped" (SimulationError: film contact, NaN; partial result kept) | "error"
+    (any other exception: a fault of the software, no file), reason (the stop's or error's text,
+    '' when completed), reused (the file was already there with the same key), wall_s of the
+    run (the stored one when reused)."""
+
+    spec: RunSpec
+    path: str
+    status: str
+    reason: str
+    reused: bool
+    wall_s: float
+
+    def describe(self) -> str:
+        text = self.status + (" (reused)" if self.reused else f" in {self.wall_s:.0f} s")
+        return f"{text}: {self.reason}" if self.reason else text
+
+
+def stored_record(path) -> dict | None:
+    """metadata["paper_compressor"] of a result file, None if there is no readable one."""
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            return json.loads(str(data["metadata"])).get("paper_compressor")
+    except (OSError, KeyError, ValueError):
+        return None
+
+
+def execute_run(spec: RunSpec, folder) -> RunOutcome:
+    """Run `spec` (or reuse its file; module docstring) and write its result file."""
+    from tpjb.validation.pipeline.machine_runs import startup_run, steady_run
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    key = spec.key()
+    path = folder / f"{spec.stem()}.npz"
+    rec = stored_record(path) if path.is_file() else None
+    if rec is not None and rec.get("key") == key:
+        return RunOutcome(spec, str(path), rec["outcome"], rec.get("reason", ""), True,
+                          float(rec.get("wall_s", math.nan)))
+    ckpt = folder / f"{spec.stem()}.checkpoint-{key[:12]}.npz"
+    for old in folder.glob(f"{spec.stem()}.checkpoint-*.npz"):
+        if old != ckpt:
+            old.unlink()
+    t0 = time.perf_counter()
+    status, reason, result = "completed", "", None
+    try:
+        if spec.kind == "startup":
+            result = startup_run(spec.config, spec.amount, spec.start, spec.end, spec.rate,
+                                 station=spec.station, cells=spec.cells, checkpoint=str(ckpt),
+                                 settle_time=spec.settle_time, resume=True)
+        else:
+            result = steady_run(spec.config, spec.amount, spec.speed, spec.revolutions,
+                                station=spec.station, cells=spec.cells,
+                                settle_time=spec.settle_time)
+    except SimulationError as exc:
+        status, reason = "stopped", exc.reason
+        result = exc.partial if hasattr(exc.partial, "rev_time") else None
+    except Exception as exc:  # a fault of the software: reported as an error, never a stop
+        return RunOutcome(spec, "", "error", f"{type(exc).__name__}: {exc}\n"
+                          f"{traceback.format_exc()}", False, time.perf_counter() - t0)
+    wall = time.perf_counter() - t0
+    if result is None:      # stopped before anything was recorded (e.g. in the settle)
+        return RunOutcome(spec, "", status, reason, False, wall)
+    result.metadata["paper_compressor"] = {
+        "key": key, "parameters": spec.parameters(), "code": code_version(),
+        "case_files": {f: _sha256_files([f]) for f in case_files(spec.config)},
+        "outcome": status, "reason": reason, "wall_s": wall}
+    result.save(path)
+    if ckpt.is_file():
+        ckpt.unlink()
+    return RunOutcome(spec, str(path), status, reason, False, wall)
+
+
+# ---- linear jobs --------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class LinearResponse:
+    """Linear pad-DOF synchronous response of a configuration to a unit unbalance (1 kg m) at
+    `station`: speeds (n,) [rad/s]; bearings: names (n_b,); response (n, n_b): max(|X|, |Y|) of
+    the journal motion relative to the housing [m per kg m] (the linear twin of the transient's
+    half peak-to-peak, the larger of x and y); load (n, n_b): max(|F_x|, |F_y|) of the bearing
+    dynamic load [N per kg m] (twin of the half peak-to-peak film force); linear in the
+    unbalance, so A(u) = u response."""
+
+    config: str
+    station: str
+    speeds: np.ndarray
+    bearings: tuple
+    response: np.ndarray
+    load: np.ndarray
+
+
+@dataclass(frozen=True)
+class LinearJob:
+    """`LinearResponse` of `config` at `speeds` [rad/s] (a tuple), film cells per pad `cells`
+    (None: the case's)."""
+
+    config: str
+    station: str
+    speeds: tuple
+    cells: int | None = None
+
+    def label(self) -> str:
+        return f"linear {Path(self.config).stem} ({len(self.speeds)} speeds)"
+
+    def execute(self, folder=None) -> LinearResponse:
+        from tpjb.linear.padded_system import unbalance_response_pad_dofs
+        from tpjb.linear.statespace import unbalance_at
+        from tpjb.validation.pipeline.machine_runs import machine_case
+        from tpjb.validation.pipeline.what_if import with_bearings
+
+        mach = machine_case(self.config).machine
+        if self.cells is not None:
+            mach = with_bearings(mach, lambda b: dataclasses.replace(b, cells=self.cells))
+        sp = np.asarray(self.speeds, dtype=float)
+        res = unbalance_response_pad_dofs(mach, [unbalance_at(mach, self.station, 1.0)], sp)
+        return LinearResponse(self.config, self.station, sp, tuple(res.bearings),
+                              np.max(np.abs(res.relative), axis=2),
+                              np.max(np.abs(res.load), axis=2))
+
+
+@dataclass(frozen=True)
+class Linear1987Job:
+    """The study `compressor-linear-1987` (quick or full), run as one job."""
+
+    quick: bool
+
+    def label(self) -> str:
+        return "compressor-linear-1987" + (" (quick)" if self.quick else "")
+
+    def execute(self, folder=None):
+        from tpjb.validation.studies.compressor.linear_1987 import compressor_linear_1987
+
+        return compressor_linear_1987(quick=self.quick)
+
+
+# ---- running many -------------------------------------------------------------------------------
+def _run_job(job, folder):
+    """Worker: (the job's result, wall seconds)."""
+    t0 = time.perf_counter()
+    out = job.execute(folder)
+    return out, time.perf_counter() - t0
+
+
+@contextlib.contextmanager
+def single_threaded_workers():
+    """The environment child processes are spawned with, set to one thread per BLAS / OpenMP /
+    numba pool for the duration (restored afterwards)."""
+    saved = {k: os.environ.get(k) for k in SINGLE_THREAD_VARIABLES}
+    try:
+        os.environ.update({k: "1" for k in SINGLE_THREAD_VARIABLES})
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
+def _line(done: int, total: int, job, out, seconds: float) -> str:
+    what = out.describe() if isinstance(out, RunOutcome) else f"done in {seconds:.0f} s"
+    return f"paper-compressor [{done}/{total}] {job.label()}: {what.splitlines()[0]}"
+
+
+def default_jobs() -> int:
+    """Parallel processes by default: the cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:        # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class JobPool:
+    """Jobs run in `n_jobs` processes (module docstring), in this process when n_jobs == 1.
+
+    `submit(job)` starts a job and returns its future; `gather(futures)` waits for them and
+    returns their results in the order given. One line per finished job goes to `log`."""
+
+    def __init__(self, folder, n_jobs: int | None = None, log=None):
+        self.folder = folder
+        self.n_jobs = max(1, default_jobs() if n_jobs is None else int(n_jobs))
+        self.log = sys.stderr if log is None else log
+        self.submitted = 0
+        self.finished = 0
+        self._pool = None
+        self._env = None
+
+    def __enter__(self):
+        if self.n_jobs > 1:
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            self._env = single_threaded_workers()
+            self._env.__enter__()
+            self._pool = ProcessPoolExecutor(max_workers=self.n_jobs,
+                                             mp_context=multiprocessing.get_context("spawn"))
+        return self
+
+    def __exit__(self, *exc):
+        try:
+            if self._pool is not None:
+                self._pool.shutdown(wait=True, cancel_futures=exc[0] is not None)
+        finally:
+            if self._env is not None:
+                self._env.__exit__(*exc)
+        return False
+
+    def _report(self, job, out, seconds: float) -> None:
+        self.finished += 1
+        print(_line(self.finished, self.submitted, job, out, seconds), file=self.log, flush=True)
+
+    def submit(self, job):
+        from concurrent.futures import Future
+
+        self.submitted += 1
+        if self._pool is None:
+            fut = Future()
+            out, sec = _run_job(job, self.folder)
+            self._report(job, out, sec)
+            fut.set_result((out, sec))
+            return fut
+        fut = self._pool.submit(_run_job, job, self.folder)
+
+        def done(f):
+            if not f.cancelled() and f.exception() is None:
+                self._report(job, *f.result())
+
+        fut.add_done_callback(done)
+        return fut
+
+    def gather(self, futures) -> list:
+        return [f.result()[0] for f in futures]
+
+
+def run_jobs(jobs, folder, n_jobs: int | None = None, log=None) -> list:
+    """Results of `job.execute(folder)` for every job, in the order of `jobs` (module docstring);
+    n_jobs parallel processes (default: the cores available), one line per finished job to
+    `log` (default stderr)."""
+    jobs = list(jobs)
+    n = min(default_jobs() if n_jobs is None else int(n_jobs), max(1, len(jobs)))
+    with JobPool(folder, n, log) as pool:
+        return pool.gather([pool.submit(j) for j in jobs])
+
+
+__all__ = ["RunSpec", "RunOutcome", "LinearJob", "LinearResponse", "Linear1987Job", "JobPool", "run_jobs",
+           "execute_run", "content_key", "code_version", "case_files", "stored_record",
+           "default_jobs", "single_threaded_workers"]
