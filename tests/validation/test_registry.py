@@ -10,7 +10,7 @@ from tpjb.validation.registry import STATUSES, Study, StudyResult, _REGISTRY, av
 
 def test_every_registered_study_lives_below_studies():
     studies = available()
-    assert len(studies) == 26
+    assert len(studies) == 27
     for name, s in studies.items():
         assert s.func.__module__.startswith("tpjb.validation.studies."), (name, s.func.__module__)
 
@@ -39,7 +39,7 @@ def test_to_dict_keeps_the_json_schema():
     # `tpjb validate --json` writes exactly these keys (status is not part of the schema yet)
     d = StudyResult("a", True, {"x": 1.0}, {"x": 2.0}, message="ok").to_dict()
     assert set(d) == {"name", "passed", "metrics", "tolerances", "targets", "seconds", "message",
-                      "table", "figures"}
+                      "table", "figures", "checks"}
 
 
 def test_check_judges_each_toleranced_metric_against_its_target():
@@ -49,3 +49,20 @@ def test_check_judges_each_toleranced_metric_against_its_target():
     assert not ok and msg.startswith("a = 1 ")
     ok, _ = check({"a": math.nan}, {"a": 1.0})                     # a NaN metric fails
     assert not ok
+
+
+def test_run_study_passes_only_the_options_a_study_takes(monkeypatch):
+    seen = {}
+
+    def plain(quick=False):
+        return StudyResult("plain", True)
+
+    def with_folder(quick=False, output_dir=None):
+        seen["output_dir"] = output_dir
+        return StudyResult("with-folder", True)
+
+    monkeypatch.setitem(_REGISTRY, "plain", Study("plain", "test", plain))
+    monkeypatch.setitem(_REGISTRY, "with-folder", Study("with-folder", "test", with_folder))
+    assert run_study("plain", output_dir="/x", jobs=2).status == "passed"
+    assert run_study("with-folder", output_dir="/x", jobs=2).status == "passed"
+    assert seen == {"output_dir": "/x"}

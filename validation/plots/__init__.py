@@ -13,4 +13,5 @@ Every figure is written by `figure.save` (atomic: temporary file, then `os.repla
 | `transient`    | `tpjb orbit`, `simulate`, `startup`; study `startup-vs-linear` |
 | `stability`    | studies `compressor-stability`, `instability-growth` |
 | `sensitivity`  | studies `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
+| `paper_compressor` | study `paper-compressor` |
 """

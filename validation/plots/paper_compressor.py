@@ -4,24 +4,25 @@ every curve and number is in the result; here they are only converted to enginee
 (rpm, mil, lbf, oz in) and drawn. The judged bearing (the impeller end) is drawn; the coupling
 end's numbers are in the study's table.
 
-    paper_compressor_figures(result, directory) -> [paths]     registered plot of the study
-        startup_response.png   one row per configuration: journal response (half peak-to-peak)
-                               and dynamic bearing load against speed, the unbalances overlaid,
-                               each with the linear response beside it (dashed); a stopped run
-                               drawn up to its stop, marked x and labelled with the stop speed
-        peaks_vs_unbalance.png critical speed, peak response and peak dynamic load against
-                               unbalance per configuration, the linear model's straight line
-                               (dashed); hollow markers: runs that stopped (peak up to the stop)
-        steady_orbits.png      at the rated speed with the steady unbalance, per configuration:
-                               the whirl orbit over the clearance circle (pads and pivots drawn)
-                               and the pivot load history of every pad
-        pivot_loads.png        largest and smallest pivot load against speed at the largest
-                               unbalance, configurations overlaid; the fraction of the swept
-                               speed range with a pivot unloaded, per configuration and unbalance
-        jumps.png              the response of every run with a jump, each jump marked with its
-                               speed and the size of the drop
-        linear_1987.png        the 1987 linear study: bearing dynamic load against speed,
-                               original and reduced shafts
+    paper_compressor_figures(result, directory) -> [paths]     registered plot of the study;
+    files paper_compressor_<name>.png:
+        startup_response    one row per configuration: journal response (half peak-to-peak)
+                            and dynamic bearing load against speed, the unbalances overlaid,
+                            each with the linear response beside it (dashed); a stopped run
+                            drawn up to its stop, marked x and labelled with the stop speed
+        peaks_vs_unbalance  critical speed, peak response and peak dynamic load against
+                            unbalance per configuration, the linear model's straight line
+                            (dashed); hollow markers: runs that stopped (peak up to the stop)
+        steady_orbits       at the rated speed with the steady unbalance, per configuration:
+                            the whirl orbit over the clearance circle (pads and pivots drawn)
+                            and the pivot load history of every pad
+        pivot_loads         largest and smallest pivot load against speed at the largest
+                            unbalance, configurations overlaid; the fraction of the swept
+                            speed range with a pivot unloaded, per configuration and unbalance
+        jumps               the response of every run with a jump, each jump marked with its
+                            speed and the size of the drop
+        linear_1987         the 1987 linear study: bearing dynamic load against speed,
+                            original and reduced shafts
 """
 
 from __future__ import annotations
@@ -43,6 +44,12 @@ def _level_colors(levels):
     cmap = colormaps["viridis"]
     n = max(1, len(levels) - 1)
     return {u: cmap(0.9 * i / n) for i, u in enumerate(levels)}
+
+
+def _legend(ax, **kw) -> None:
+    """A legend when the axes have labelled artists (matplotlib warns otherwise)."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(**kw)
 
 
 def _label(s) -> str:
@@ -70,7 +77,8 @@ def startup_response_figure(data, path) -> str:
                     row[0].plot(b.speed[-1] / RPM, b.half_pp[-1] / MIL, "x", color=c, ms=9)
                     row[1].plot(b.speed[-1] / RPM, b.dynamic_load[-1] / LBF, "x", color=c, ms=9)
             elif not s.completed:
-                row[0].plot([], [], "x", color=c, label=_label(s) + ", nothing recorded")
+                for ax in row:
+                    ax.plot([], [], "x", color=c, label=_label(s) + ", nothing recorded")
             if lin is not None and data.judged in lin.bearings:
                 j = lin.bearings.index(data.judged)
                 row[0].plot(lin.speeds / RPM, s.amount * lin.response[:, j] / MIL, "--", color=c,
@@ -83,7 +91,7 @@ def startup_response_figure(data, path) -> str:
             ax.set_title(f"{role} ({case}), {data.judged}; dashed: linear", fontsize=9)
             ax.set_xlabel("speed [rpm]")
             ax.grid(alpha=0.3)
-            ax.legend(fontsize=7)
+            _legend(ax, fontsize=7)
     return save(fig, path, dpi=100)
 
 
@@ -123,7 +131,7 @@ def peaks_figure(data, path) -> str:
         ax.set_xlabel("unbalance [oz in]")
         ax.set_ylabel(lab)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        _legend(ax, fontsize=7)
     fig.suptitle(f"{data.judged}: nonlinear startups (points) and linear model (dashed)",
                  fontsize=10)
     return save(fig, path, dpi=100)
@@ -175,7 +183,7 @@ def steady_figure(data, path) -> str:
         bx.set_xlabel("time [revolutions]")
         bx.set_ylabel("pivot load [lbf]")
         bx.grid(alpha=0.3)
-        bx.legend(fontsize=7, ncol=3)
+        _legend(bx, fontsize=7, ncol=3)
     return save(fig, path, dpi=100)
 
 
@@ -196,7 +204,7 @@ def pivot_figure(data, path) -> str:
     ax.set_xlabel("speed [rpm]")
     ax.set_ylabel(f"pivot load over the pads of {data.judged} [lbf]")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    _legend(ax, fontsize=7)
     labels, values, colors = [], [], []
     for s in data.startups:
         b = s.bearing(data.judged)
@@ -237,8 +245,7 @@ def jumps_figure(data, path) -> str:
     ax.set_title(f"jumps: the response drops (> 30 %, lasting 3 revolutions), {data.judged}",
                  fontsize=9)
     ax.grid(alpha=0.3)
-    if any_jump:
-        ax.legend(fontsize=7)
+    _legend(ax, fontsize=7)
     return save(fig, path, dpi=100)
 
 
@@ -255,7 +262,7 @@ def linear_1987_figure(data, path) -> str | None:
     ax.set_ylabel("bearing dynamic load [lbf]")
     ax.set_title("1987 linear study: constant bearing stiffness, 1987 unbalance", fontsize=9)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7)
+    _legend(ax, fontsize=7)
     return save(fig, path, dpi=100)
 
 

@@ -11,6 +11,6 @@ what it compares with what, and why each tolerance is what it is.
 | `rotor`         | `rotor-beam`, `rotor-gyroscopic`, `rotor-jeffcott` (FE rotor and state space vs closed forms) |
 | `transient`     | `hertz` (pivot law, pad impact), `table1-orbits`, `step-convergence`, `solve-ivp-crosscheck`, `linear-vs-nonlinear`, `startup-vs-linear` |
 | `stability`     | `stability-pad-dofs`, `compressor-stability`, `instability-growth`; `padded_modes`: the mode analysis they share |
-| `compressor`    | `compressor-reconstruction`, `compressor-linear-1987`, `compressor-suction` |
+| `compressor`    | `compressor-reconstruction`, `compressor-linear-1987`, `compressor-suction`, `paper-compressor` (the case study predicted blind) |
 | `sensitivity`   | `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
 """

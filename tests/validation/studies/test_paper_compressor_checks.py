@@ -205,7 +205,7 @@ def test_quick_drops_and_window_edges_make_checks_not_evaluable(tmp_path):
                     hi=3700 * RPM) for u in (LEVELS[0], LEVELS[-1])]
     v = verdicts(study_result(ends, drops="quick: only the smallest and largest"))
     assert v["alternate_critical_stationary"]["verdict"] == "not evaluable"
-    assert "10 oz in startup not run (quick" in v["alternate_critical_stationary"]["reason"]
+    assert "startups at 10, 15 oz in not run (quick" in v["alternate_critical_stationary"]["reason"]
     assert v["alternate_no_jumps"]["verdict"] == "not evaluable"
     assert "not the case's whole startup range" in v["alternate_no_jumps"]["reason"]
     # a critical above the window is at its edge: not located

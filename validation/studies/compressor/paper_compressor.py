@@ -46,8 +46,8 @@ that disagrees is a finding):
   reason (a stop is an honest outcome; an exception other than SimulationError is a fault): 0;
 * `coverage_shortfall_rev`: the largest, over completed startups, of (window end - speed of the
   last analysed revolution) in revolutions' worth of speed gain at the end speed,
-  rate * 2 pi / end: <= 3 (speed_response leaves out the last, cut revolution; one more for the
-  record spacing and one for margin);
+  rate * 2 pi / end: <= 3 (speed_response leaves out the last, cut revolution and reads each
+  revolution's speed at its start: 2 by construction, and one of margin);
 * `linear_vs_nonlinear_<bearing>`: compressor_alternate at its smallest startup unbalance, the
   largest over the analysed window of |A_nl - A_lin| / max A_lin (half peak-to-peak per
   revolution against the linear response at the same speeds): <= TOL_LINEAR = 0.09, the sum of
@@ -196,23 +196,23 @@ def paper_compressor(settings: Settings = FULL, roles: dict | None = None, folde
     folder = Path(folder if folder is not None else output_folder(None, quick))
     configs = list(roles.values())
     station = {c: _case(c).unbalance("startup").station_name for c in configs}
+    windowed = settings.window is not None
     with JobPool(folder, jobs, sys.stderr if log is None else log) as pool:
-        linear = {}
-        if settings.window is not None:          # the window needs the linear critical first
+        linear, later = {}, []
+        if windowed:        # the window needs the linear critical first; the rest fills the wait
             coarse = [pool.submit(LinearJob(c, station[c], tuple(np.linspace(
                 *_case(c).operating.startup, settings.coarse_points)), settings.cells))
                 for c in configs]
-        steady_f = [pool.submit(steady_spec(c, settings)) for c in configs]
-        f1987 = pool.submit(Linear1987Job(settings.study_1987 == "quick")) \
-            if settings.study_1987 else None
-        if settings.window is not None:
+            later = _side_jobs(pool, configs, settings)
             linear = dict(zip(configs, pool.gather(coarse)))
         windows = {c: window_of(c, settings, linear.get(c)) for c in configs}
         specs = [s for c in configs for s in startup_specs(c, settings, windows[c])]
-        startup_f = [pool.submit(s) for s in specs]
-        lin_grid = {c: (tuple(np.linspace(*windows[c], settings.window_points))
-                        if settings.window is not None else _grid(*windows[c], settings.linear_step))
-                    for c in configs}
+        startup_f = [pool.submit(s) for s in specs]        # the long jobs first
+        if not windowed:
+            later = _side_jobs(pool, configs, settings)
+        steady_f, f1987 = later
+        lin_grid = {c: (tuple(np.linspace(*windows[c], settings.window_points)) if windowed
+                        else _grid(*windows[c], settings.linear_step)) for c in configs}
         lin_f = [pool.submit(LinearJob(c, station[c], lin_grid[c], settings.cells)) for c in configs]
         startups = pool.gather(startup_f)
         steady = pool.gather(steady_f)
@@ -231,6 +231,14 @@ def paper_compressor(settings: Settings = FULL, roles: dict | None = None, folde
         drops=settings.drops(), folder=str(folder))
     result = replace(result, checks=checks.evaluate(result))
     return _study_result(result, startups + steady, study_1987, settings)
+
+
+def _side_jobs(pool, configs, settings: Settings):
+    """Submit the steady runs and the 1987 study: ([futures], future or None)."""
+    steady_f = [pool.submit(steady_spec(c, settings)) for c in configs]
+    f1987 = pool.submit(Linear1987Job(settings.study_1987 == "quick")) \
+        if settings.study_1987 else None
+    return steady_f, f1987
 
 
 def _loads_1987(r) -> dict:

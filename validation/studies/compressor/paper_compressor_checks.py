@@ -132,11 +132,13 @@ class _Evidence:
         recording the stop speeds in `numbers`) when one is not usable (module docstring)."""
         case = self.case(role)
         out, problems = [], []
+        missing = [u for u in amounts if self.r.startup(case, u) is None]
+        if missing:
+            problems.append(f"{case} startups at {', '.join(f'{u / OZ_IN:g}' for u in missing)}"
+                            f" oz in not run ({self.r.drops or 'not planned'})")
         for u in amounts:
             s = self.r.startup(case, u)
             if s is None:
-                why = self.r.drops or "not planned"
-                problems.append(f"{case} {u / OZ_IN:g} oz in startup not run ({why})")
                 continue
             lo, hi = s.window
             if not s.completed:

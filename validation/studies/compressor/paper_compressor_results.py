@@ -11,7 +11,8 @@ largest and smallest pivot load; the unloaded time; jumps: a drop of half_pp by 
 one revolution to the next that lasts 3 revolutions) on the revolutions from `skip_time` after the
 start of the ramp on: the unbalance is applied as a step at the start speed, and its free
 transient is left out (study `startup-vs-linear`: 0.7 s leaves e^-4.8 of it with the least-damped
-mode of the alternate machine). A run that stopped is read up to its stop.
+mode of the alternate machine). A run that stopped is read up to its stop, from the start of the
+ramp if it stopped within the skipped time.
 """
 
 from __future__ import annotations
@@ -196,6 +197,9 @@ def startup_curves(outcome, window: tuple, skip_time: float) -> StartupCurves:
         return StartupCurves(reached=math.nan, **base)
     r = MachineResult.load(outcome.path)
     first = int(np.searchsorted(r.rev_time, skip_time))
+    if r.rev_time.shape[0] - first < 2 and outcome.status != "completed":
+        first = 0             # stopped within the start transient: shown from the start
+        base["analysed_from"] = start
     trimmed = _from_revolution(r, first)
     curves = tuple(_bearing_curve(trimmed, b) for b in range(len(r.bearings))) \
         if trimmed.rev_time.shape[0] >= 2 else ()

@@ -7,7 +7,8 @@ A job is one of
   (`tpjb.validation.pipeline.machine_runs.startup_run` / `steady_run`), written to its own result
   file; `execute` returns a `RunOutcome`;
 * `LinearJob`: the linear pad-DOF synchronous response of a configuration to a unit unbalance
-  (`tpjb.linear.padded_system.unbalance_response_pad_dofs`), returns a `LinearResponse`;
+  (`tpjb.linear.padded_system.unbalance_response_pad_dofs`), returns a `LinearResponse`; kept in
+  `<folder>/linear_<case>_<key12>.npz` under the same kind of content key, and reused;
 * `Linear1987Job`: the study `compressor-linear-1987` (its own StudyResult).
 
 Result files (one per RunSpec, `<folder>/<kind>_<case>_<amount>ozin.npz`, `MachineResult.save`:
@@ -297,7 +298,11 @@ class LinearJob:
     def label(self) -> str:
         return f"linear {Path(self.config).stem} ({len(self.speeds)} speeds)"
 
-    def execute(self, folder=None) -> LinearResponse:
+    def parameters(self) -> dict:
+        return {"kind": "linear pad-DOF response", "config": self.config,
+                "station": self.station, "speeds": list(self.speeds), "cells": self.cells}
+
+    def compute(self) -> LinearResponse:
         from tpjb.linear.padded_system import unbalance_response_pad_dofs
         from tpjb.linear.statespace import unbalance_at
         from tpjb.validation.pipeline.machine_runs import machine_case
@@ -311,6 +316,32 @@ class LinearJob:
         return LinearResponse(self.config, self.station, sp, tuple(res.bearings),
                               np.max(np.abs(res.relative), axis=2),
                               np.max(np.abs(res.load), axis=2))
+
+    def execute(self, folder=None) -> LinearResponse:
+        """The response, from `<folder>/linear_<case>_<key12>.npz` when it holds this job's
+        content key (same case text, speeds, cells and code), else computed and written there."""
+        if folder is None:
+            return self.compute()
+        from tpjb.nonlinear.results import write_atomic
+
+        key = content_key(self.parameters(), case_files(self.config))
+        path = Path(folder) / f"linear_{Path(self.config).stem}_{key[:12]}.npz"
+        if path.is_file():
+            with np.load(path, allow_pickle=False) as d:
+                meta = json.loads(str(d["metadata"]))
+                if meta.get("key") == key:
+                    return LinearResponse(self.config, self.station, np.array(d["speeds"]),
+                                          tuple(meta["bearings"]), np.array(d["response"]),
+                                          np.array(d["load"]))
+        out = self.compute()
+        meta = {"key": key, "parameters": self.parameters(), "code": code_version(),
+                "bearings": list(out.bearings),
+                "units": {"speeds": "rad/s", "response": "m per kg m", "load": "N per kg m"}}
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        write_atomic(path, lambda fh: np.savez(fh, metadata=np.array(json.dumps(meta)),
+                                               speeds=out.speeds, response=out.response,
+                                               load=out.load))
+        return out
 
 
 @dataclass(frozen=True)
