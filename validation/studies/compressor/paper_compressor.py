@@ -13,15 +13,18 @@ Runs (`paper_compressor_runs`: result files, content keys, reuse, checkpoints, p
   `startup-vs-linear` measures the ramp's lag at 1.9 % of the response peak, so the ramp reads as
   the steady response at each speed;
 * per configuration: a constant-speed run at the rated speed with the steady unbalance, from the
-  linear synchronous state, STEADY_REVOLUTIONS = 100, analysed over the last STEADY_WINDOW = 10.
+  linear synchronous state, 100 revolutions (Settings.steady_revolutions), analysed over the
+  last 10 (Settings.steady_window).
   100 revolutions at 6300 rpm are 0.95 s; what the synchronous start leaves of a free transient
   decays at about 6.9 1/s with the least-damped mode of the alternate machine (study
   `startup-vs-linear`), to e^-6.6 by the end;
 * per configuration: the linear pad-DOF synchronous response to a unit unbalance
-  (`tpjb.linear.padded_system.unbalance_response_pad_dofs`) every LINEAR_STEP = 50 rpm over the
-  startup range (at least 10 points per half-power band of a peak with 4 % damping). It is
-  proportional to the unbalance: the "straight line" beside the nonlinear points is
-  A_lin(u) = u max_speed |response|, F_lin(u) = u max_speed |load| and a constant critical speed;
+  (`tpjb.linear.padded_system.unbalance_response_pad_dofs`) every 50 rpm over the startup range
+  (Settings.linear_step; a peak of half-power band B read on a grid of step h is low by at most
+  about (h / B)^2 / 2: below 1 % for B > 350 rpm, i.e. a damping ratio above 5 % at 3500 rpm,
+  and the compressor's synchronous peaks are broader). It is proportional to the unbalance: the
+  "straight line" beside the nonlinear points is A_lin(u) = u max_speed |response|,
+  F_lin(u) = u max_speed |load| and a constant critical speed;
 * the study `compressor-linear-1987` (its metrics prefixed `linear_1987_`, its judged ones judged
   here as well), and its loads against speed for the figure.
 Post-processing: `paper_compressor_results`; the blind checks of the paper's statements and their
