@@ -36,6 +36,6 @@ def test_paper_compressor_quick(benchmark, tmp_path):
     r = benchmark.pedantic(lambda: run_study("paper-compressor", quick=True, output_dir=tmp_path,
                                              jobs=2), rounds=1, iterations=1)
     assert r.status != "error", r.message
-    benchmark.extra_info["checks"] = {c["name"]: c["verdict"] for c in r.checks}
+    benchmark.extra_info["checks"] = {c.name: c.verdict for c in r.checks}
     assert math.isfinite(r.seconds)
     assert benchmark.stats.stats.max <= 120.0

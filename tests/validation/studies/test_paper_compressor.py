@@ -57,9 +57,11 @@ def test_tiny_study_writes_reuses_judges_and_draws(tmp_path):
         ("startup", pytest.approx(5.0)), ("startup", pytest.approx(20.0)),
         ("steady", pytest.approx(20.0))]                 # in plan order, not finishing order
     files = sorted(p.name for p in runs.glob("*.npz"))
-    assert files == ["startup_compressor_alternate_20ozin.npz",
-                     "startup_compressor_alternate_5ozin.npz",
-                     "steady_compressor_alternate_20ozin.npz"]       # no checkpoint left
+    assert [f for f in files if not f.startswith("linear_")] == [
+        "startup_compressor_alternate_20ozin.npz", "startup_compressor_alternate_5ozin.npz",
+        "steady_compressor_alternate_20ozin.npz"]                    # no checkpoint left
+    linear_files = [f for f in files if f.startswith("linear_compressor_alternate_")]
+    assert len(linear_files) == 1          # the linear grid over the (whole) range, by its key
     for row in rows:
         rec = stored_record(row["file"])
         assert rec["outcome"] == row["status"] and len(rec["key"]) == 64
@@ -68,15 +70,15 @@ def test_tiny_study_writes_reuses_judges_and_draws(tmp_path):
     assert len(lines) == 4 and all(l.startswith("paper-compressor [") for l in lines)
     assert sum("startup compressor_alternate" in l for l in lines) == 2
     # every check has a verdict; the other configurations' are not evaluable and say why
-    assert len(r.checks) == len(pc.CHECKS) and all(c["verdict"] in pc.VERDICTS for c in r.checks)
-    by_name = {c["name"]: c for c in r.checks}
-    assert by_name["original_critical_rises"]["reason"] == "no original configuration in the study"
-    assert "quick: only the smallest and largest" in by_name["alternate_critical_stationary"]["reason"]
+    assert len(r.checks) == len(pc.CHECKS) and all(c.verdict in pc.VERDICTS for c in r.checks)
+    by_name = {c.name: c for c in r.checks}
+    assert by_name["original_critical_rises"].reason == "no original configuration in the study"
+    assert "quick: only the smallest and largest" in by_name["alternate_critical_stationary"].reason
     steady_check = by_name["alternate_steady_pivots_in_contact"]   # needs only the steady run
-    assert steady_check["verdict"] in ("agrees", "disagrees"), steady_check
-    assert set(steady_check["numbers"]) >= {"alternate_steady_orbit_mil",
+    assert steady_check.verdict in ("agrees", "disagrees"), steady_check
+    assert set(steady_check.numbers) >= {"alternate_steady_orbit_mil",
                                             "alternate_steady_pad0_unloaded_pct"}
-    assert json.loads(json.dumps(r.to_dict()))["checks"][0]["name"] == r.checks[0]["name"]
+    assert json.loads(json.dumps(r.to_dict()))["checks"][0]["name"] == r.checks[0].name
     assert math.isfinite(r.metrics["linear_vs_nonlinear_impeller_end"])
     # figures from the typed result
     paths = paper_compressor_figures(r, tmp_path / "fig")
@@ -123,8 +125,8 @@ def test_a_stopped_run_keeps_its_partial_file_and_is_named(tmp_path, monkeypatch
                                    linear={}, linear_1987={})
     (row,) = run_table(result, [out])
     assert row["status"] == "stopped" and "film contact" in row["reason"]
-    c = {c["name"]: c for c in pc.evaluate(result)}["alternate_steady_pivots_in_contact"]
-    assert c["verdict"] == "not evaluable" and "stopped after" in c["reason"]
+    c = {c.name: c for c in pc.evaluate(result)}["alternate_steady_pivots_in_contact"]
+    assert c.verdict == "not evaluable" and "stopped after" in c.reason
 
 
 def test_the_content_key_follows_the_case_text_and_the_run_parameters(tmp_path):

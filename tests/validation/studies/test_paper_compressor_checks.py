@@ -14,6 +14,7 @@ from tpjb.nonlinear.integrate import (MJ_FXMAX, MJ_FXMIN, MJ_FYMAX, MJ_FYMIN, MJ
                                       MJ_XMIN, MJ_YMAX, MJ_YMIN, P_MAX, P_MIN, P_UNLOADED)
 from tpjb.nonlinear.results import MachineResult
 from tpjb.reference.units import LBF, MIL, OZ_IN, RPM
+from tpjb.validation.registry import PaperCheck
 from tpjb.validation.studies.compressor import paper_compressor_checks as pc
 from tpjb.validation.studies.compressor.paper_compressor_results import (
     PaperCompressorResult, SteadyBearing, SteadyOrbit, startup_curves)
@@ -113,16 +114,16 @@ def study_result(startups, steady_runs=(), linear_lines=None, drops="", roles=RO
 
 
 def verdicts(result) -> dict:
-    return {c["name"]: c for c in pc.evaluate(result)}
+    return {c.name: c for c in pc.evaluate(result)}
 
 
 def test_every_check_has_a_verdict_numbers_and_a_reason_even_without_runs():
     out = pc.evaluate(study_result([]))
-    assert [c["name"] for c in out] == [f.__name__ for f, _ in pc.CHECKS]
-    assert len({c["name"] for c in out}) == len(out) == 17
+    assert [c.name for c in out] == [f.__name__ for f, _ in pc.CHECKS]
+    assert len({c.name for c in out}) == len(out) == 17
     for c in out:
-        assert set(c) == {"name", "statement", "verdict", "numbers", "reason"}
-        assert c["verdict"] == "not evaluable" and c["reason"]
+        assert isinstance(c, PaperCheck)
+        assert c.verdict == "not evaluable" and c.reason
 
 
 def test_rising_critical_agrees_with_rising_and_disagrees_with_stationary(tmp_path):
@@ -133,9 +134,9 @@ def test_rising_critical_agrees_with_rising_and_disagrees_with_stationary(tmp_pa
                                                              "compressor_reduced")
             for u in LEVELS]
     v = verdicts(study_result(runs))
-    assert v["original_critical_rises"]["verdict"] == "agrees", v["original_critical_rises"]
-    assert v["reduced_critical_stationary"]["verdict"] == "disagrees"
-    n = v["original_critical_rises"]["numbers"]
+    assert v["original_critical_rises"].verdict == "agrees", v["original_critical_rises"]
+    assert v["reduced_critical_stationary"].verdict == "disagrees"
+    n = v["original_critical_rises"].numbers
     assert n["original_5ozin_critical_rpm"] < n["original_20ozin_critical_rpm"]
     assert n["original_critical_rise_pct"] == pytest.approx(10.0, abs=0.5)
 
@@ -145,13 +146,13 @@ def test_stationary_critical_agrees_with_stationary_and_not_with_rising(tmp_path
                                                                 "compressor_alternate")
             for u in LEVELS]
     v = verdicts(study_result(runs))
-    assert v["alternate_critical_stationary"]["verdict"] == "agrees"
-    assert v["original_critical_rises"]["verdict"] == "disagrees"
+    assert v["alternate_critical_stationary"].verdict == "agrees"
+    assert v["original_critical_rises"].verdict == "disagrees"
     # a critical that falls by 5 % between levels is not a rise even if the last is higher
     crit = dict(zip(LEVELS, np.array([3000, 2850, 3100, 3200]) * RPM))
     (tmp_path / "b").mkdir()
     runs = [startup(tmp_path / "b", "compressor_original", u, crit[u]) for u in LEVELS]
-    assert verdicts(study_result(runs))["original_critical_rises"]["verdict"] == "disagrees"
+    assert verdicts(study_result(runs))["original_critical_rises"].verdict == "disagrees"
 
 
 def test_proportional_response_is_linear_and_an_escalating_one_is_not(tmp_path):
@@ -160,16 +161,16 @@ def test_proportional_response_is_linear_and_an_escalating_one_is_not(tmp_path):
     gains = dict(zip(LEVELS, (1e-2, 1.05e-2, 1.3e-2, 1.4e-2)))
     esc = [startup(tmp_path, "compressor_original", u, 3300 * RPM, gains[u]) for u in LEVELS]
     v = verdicts(study_result(prop + esc))
-    assert v["alternate_proportional"]["verdict"] == "agrees"
-    assert v["original_nearly_linear_low"]["verdict"] == "agrees"      # 5 % at 10 oz in
-    assert v["original_escalates_high"]["verdict"] == "agrees"         # 30 %, 40 % at 15, 20
-    assert v["original_escalates_high"]["numbers"]["original_20ozin_response_gain_ratio"] == \
+    assert v["alternate_proportional"].verdict == "agrees"
+    assert v["original_nearly_linear_low"].verdict == "agrees"      # 5 % at 10 oz in
+    assert v["original_escalates_high"].verdict == "agrees"         # 30 %, 40 % at 15, 20
+    assert v["original_escalates_high"].numbers["original_20ozin_response_gain_ratio"] == \
         pytest.approx(1.4, rel=1e-6)
     # the same escalating curves under the alternate's name are not proportional
     (tmp_path / "a").mkdir()
     esc_alt = [startup(tmp_path / "a", "compressor_alternate", u, 3300 * RPM, gains[u])
                for u in LEVELS]
-    assert verdicts(study_result(esc_alt))["alternate_proportional"]["verdict"] == "disagrees"
+    assert verdicts(study_result(esc_alt))["alternate_proportional"].verdict == "disagrees"
 
 
 def test_reduced_escalates_less_compares_the_two_gain_growths(tmp_path):
@@ -177,11 +178,11 @@ def test_reduced_escalates_less_compares_the_two_gain_growths(tmp_path):
     g_red = dict(zip(LEVELS, (1e-2, 1e-2, 1.1e-2, 1.2e-2)))
     runs = [startup(tmp_path, "compressor_original", u, 3300 * RPM, g_orig[u]) for u in LEVELS]
     runs += [startup(tmp_path, "compressor_reduced", u, 3300 * RPM, g_red[u]) for u in LEVELS]
-    assert verdicts(study_result(runs))["reduced_escalates_less"]["verdict"] == "agrees"
+    assert verdicts(study_result(runs))["reduced_escalates_less"].verdict == "agrees"
     swapped = study_result(runs, roles={"original": "compressor_reduced",
                                         "reduced": "compressor_original",
                                         "alternate": "compressor_alternate"})
-    assert verdicts(swapped)["reduced_escalates_less"]["verdict"] == "disagrees"
+    assert verdicts(swapped)["reduced_escalates_less"].verdict == "disagrees"
 
 
 def test_a_stopped_run_makes_its_checks_not_evaluable_and_names_the_stop(tmp_path):
@@ -190,30 +191,30 @@ def test_a_stopped_run_makes_its_checks_not_evaluable_and_names_the_stop(tmp_pat
                         status="stopped", stop_at=2208 * RPM))
     v = verdicts(study_result(runs))
     c = v["original_critical_rises"]
-    assert c["verdict"] == "not evaluable"
+    assert c.verdict == "not evaluable"
     stop = runs[-1].reached / RPM                 # the last revolution before 2208 rpm
     assert 2195 < stop <= 2208
-    assert f"20 oz in startup stopped at {stop:.0f} rpm" in c["reason"]
-    assert "film contact" in c["reason"]
-    assert c["numbers"]["original_20ozin_stopped_at_rpm"] == pytest.approx(stop)
+    assert f"20 oz in startup stopped at {stop:.0f} rpm" in c.reason
+    assert "film contact" in c.reason
+    assert c.numbers["original_20ozin_stopped_at_rpm"] == pytest.approx(stop)
     # a check that needs only the lower levels is still judged
-    assert v["original_nearly_linear_low"]["verdict"] == "agrees"
+    assert v["original_nearly_linear_low"].verdict == "agrees"
 
 
 def test_quick_drops_and_window_edges_make_checks_not_evaluable(tmp_path):
     ends = [startup(tmp_path, "compressor_alternate", u, 3300 * RPM, lo=2900 * RPM,
                     hi=3700 * RPM) for u in (LEVELS[0], LEVELS[-1])]
     v = verdicts(study_result(ends, drops="quick: only the smallest and largest"))
-    assert v["alternate_critical_stationary"]["verdict"] == "not evaluable"
-    assert "startups at 10, 15 oz in not run (quick" in v["alternate_critical_stationary"]["reason"]
-    assert v["alternate_no_jumps"]["verdict"] == "not evaluable"
-    assert "not the case's whole startup range" in v["alternate_no_jumps"]["reason"]
+    assert v["alternate_critical_stationary"].verdict == "not evaluable"
+    assert "startups at 10, 15 oz in not run (quick" in v["alternate_critical_stationary"].reason
+    assert v["alternate_no_jumps"].verdict == "not evaluable"
+    assert "not the case's whole startup range" in v["alternate_no_jumps"].reason
     # a critical above the window is at its edge: not located
     (tmp_path / "e").mkdir()
     edge = [startup(tmp_path / "e", "compressor_alternate", u, 5000 * RPM, lo=2900 * RPM,
                     hi=3700 * RPM) for u in LEVELS]
     c = verdicts(study_result(edge))["alternate_critical_stationary"]
-    assert c["verdict"] == "not evaluable" and "at the edge of the analysed window" in c["reason"]
+    assert c.verdict == "not evaluable" and "at the edge of the analysed window" in c.reason
 
 
 def test_jumps_unloading_and_peak_pivot_loads(tmp_path):
@@ -226,16 +227,16 @@ def test_jumps_unloading_and_peak_pivot_loads(tmp_path):
                             unloaded_below=1500 * RPM))
         runs.append(startup(tmp_path, "compressor_alternate", u, 3300 * RPM, gain=0.2e-2))
     v = verdicts(study_result(runs))
-    assert v["original_jump_at_highest"]["verdict"] == "agrees", v["original_jump_at_highest"]
-    n = v["original_jump_at_highest"]["numbers"]
+    assert v["original_jump_at_highest"].verdict == "agrees", v["original_jump_at_highest"]
+    n = v["original_jump_at_highest"].numbers
     assert n["original_20ozin_jumps"] == 1 and n["original_5ozin_jumps"] == 0
     assert n["original_20ozin_first_jump_rpm"] == pytest.approx(3500, abs=10)
-    assert v["alternate_no_jumps"]["verdict"] == "agrees"
-    assert v["alternate_pivots_loaded"]["verdict"] == "agrees"
-    assert v["unloading_fraction_falls"]["verdict"] == "agrees", v["unloading_fraction_falls"]
+    assert v["alternate_no_jumps"].verdict == "agrees"
+    assert v["alternate_pivots_loaded"].verdict == "agrees"
+    assert v["unloading_fraction_falls"].verdict == "agrees", v["unloading_fraction_falls"]
     # peak pivot load STATIC + STIFF * peak: falls, reduced / alternate > 2
-    assert v["peak_pivot_load_falls"]["verdict"] == "agrees", v["peak_pivot_load_falls"]
-    p = v["peak_pivot_load_falls"]["numbers"]
+    assert v["peak_pivot_load_falls"].verdict == "agrees", v["peak_pivot_load_falls"]
+    p = v["peak_pivot_load_falls"].numbers
     expected = (STATIC + STIFF * LEVELS[-1] * 0.6e-2 / (2 * ZETA * math.sqrt(1 - ZETA**2))) / LBF
     assert p["reduced_20ozin_peak_pivot_load_lbf"] == pytest.approx(expected, rel=1e-3)
     # pivots unloaded over the alternate's whole range: not loaded almost everywhere
@@ -243,8 +244,8 @@ def test_jumps_unloading_and_peak_pivot_loads(tmp_path):
     runs_alt = [startup(tmp_path / "u", "compressor_alternate", u, 3300 * RPM,
                         unloaded_below=1000 * RPM) for u in LEVELS]
     c = verdicts(study_result(runs_alt))["alternate_pivots_loaded"]
-    assert c["verdict"] == "disagrees"
-    assert c["numbers"]["alternate_5ozin_unloaded_range_pct"] == pytest.approx(
+    assert c.verdict == "disagrees"
+    assert c.numbers["alternate_5ozin_unloaded_range_pct"] == pytest.approx(
         100 * 500 / 6430, abs=0.5)
 
 
@@ -255,7 +256,7 @@ def test_high_peak_loads_are_judged_against_the_linear_line(tmp_path):
     for per_unit, verdict in ((peak / u / 1.5, "agrees"), (peak / u / 1.05, "disagrees")):
         lines = {"compressor_original": linear("compressor_original", per_unit)}
         c = verdicts(study_result([run], linear_lines=lines))["original_high_peak_loads"]
-        assert c["verdict"] == verdict, c
+        assert c.verdict == verdict, c
 
 
 def test_steady_checks():
@@ -265,8 +266,8 @@ def test_steady_checks():
     v = verdicts(study_result([], runs))
     for name in ("original_steady_pivots_separate_briefly", "reduced_steady_pivots_in_contact",
                  "reduced_steady_orbit_about_half", "alternate_steady_pivots_in_contact"):
-        assert v[name]["verdict"] == "agrees", v[name]
-    assert v["reduced_steady_orbit_about_half"]["numbers"][
+        assert v[name].verdict == "agrees", v[name]
+    assert v["reduced_steady_orbit_about_half"].numbers[
         "reduced_over_original_orbit_ratio"] == pytest.approx(0.5)
     runs = [steady("compressor_original", [0.1, 0.0, 0.1, 0.6, 0.3], 2.0 * MIL),
             steady("compressor_reduced", [0, 0.01, 0, 0, 0], 1.8 * MIL),
@@ -274,6 +275,6 @@ def test_steady_checks():
     v = verdicts(study_result([], runs))
     for name in ("original_steady_pivots_separate_briefly", "reduced_steady_pivots_in_contact",
                  "reduced_steady_orbit_about_half"):
-        assert v[name]["verdict"] == "disagrees", v[name]
+        assert v[name].verdict == "disagrees", v[name]
     c = v["alternate_steady_pivots_in_contact"]
-    assert c["verdict"] == "not evaluable" and "stopped after 3 of 100 revolutions" in c["reason"]
+    assert c.verdict == "not evaluable" and "stopped after 3 of 100 revolutions" in c.reason

@@ -303,7 +303,7 @@ def _study_result(result: PaperCompressorResult, outcomes, study_1987, settings)
             metrics[f"linear_1987_{k}"] = v
         for k, v in study_1987.tolerances.items():
             tolerances[f"linear_1987_{k}"] = v
-    verdicts = [c["verdict"] for c in result.checks]
+    verdicts = [c.verdict for c in result.checks]
     for v in checks.VERDICTS:
         metrics[f"checks_{v.replace(' ', '_')}"] = float(verdicts.count(v))
     passed, msg = check(metrics, tolerances)
@@ -314,8 +314,8 @@ def _study_result(result: PaperCompressorResult, outcomes, study_1987, settings)
            + (f" ({', '.join(stopped)})" if stopped else "") + (f"; {'; '.join(notes)}" if notes
                                                                 else ""))
     res = StudyResult(NAME, passed, metrics, tolerances, table=run_table(result, outcomes),
-                      message=msg, data=result)
-    res.checks = list(result.checks)
+                      message=msg, data=result, checks=list(result.checks),
+                      cases=sorted(set(result.roles.values())))
     return res
 
 

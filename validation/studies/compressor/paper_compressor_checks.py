@@ -1,8 +1,8 @@
 """The blind checks of study `paper-compressor`: one named check per qualitative statement
 Armentrout 2022 makes about its compressor case study, judged from the model's runs by direction
-and monotonicity, never by the paper's digits (which are not in this code). Each check is a dict
-{name, statement, verdict: "agrees" | "disagrees" | "not evaluable", numbers: {name_with_unit:
-value}, reason}; "not evaluable" names the run that is missing, stopped early, or whose peak lies
+and monotonicity, never by the paper's digits (which are not in this code). Each check is a `registry.PaperCheck`
+(name, statement, verdict: "agrees" | "disagrees" | "not evaluable", numbers: {name_with_unit:
+value}, reason); "not evaluable" names the run that is missing, stopped early, or whose peak lies
 at the edge of its window.
 
 Terms. Roles: "original" (original rotor and bearings), "reduced" (reduced rotor, original
@@ -78,8 +78,8 @@ from __future__ import annotations
 import math
 
 from tpjb.reference.units import LBF, MIL, OZ_IN, RPM
+from tpjb.validation.registry import VERDICTS, PaperCheck
 
-VERDICTS = ("agrees", "disagrees", "not evaluable")
 ROLES = ("original", "reduced", "alternate")
 BAND = 0.15
 RES = 0.005
@@ -454,7 +454,7 @@ CHECKS = (
 )
 
 
-def evaluate(result) -> list[dict]:
+def evaluate(result) -> list[PaperCheck]:
     """Every check of CHECKS on a PaperCompressorResult, in order."""
     ev = _Evidence(result)
     out = []
@@ -465,8 +465,8 @@ def evaluate(result) -> list[dict]:
             verdict = "agrees" if ok else "disagrees"
         except NotEvaluable as exc:
             verdict, reason = "not evaluable", str(exc)
-        out.append({"name": func.__name__, "statement": statement, "verdict": verdict,
-                    "numbers": {k: float(v) for k, v in numbers.items()}, "reason": reason})
+        out.append(PaperCheck(func.__name__, statement, verdict,
+                              {k: float(v) for k, v in numbers.items()}, reason))
     return out
 
 

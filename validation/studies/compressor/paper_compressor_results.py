@@ -136,7 +136,7 @@ class PaperCompressorResult:
     {case: the case's startup range (start, end) [rad/s]};
     startups (StartupCurves, by case then amount), steady (SteadyOrbit per case), linear
     (runs.LinearResponse per case: the straight line), linear_1987 {"speed_rpm": (n,),
-    "<shaft>_<bearing>_lbf": (n,)}, checks (the blind checks, dicts), judged (the bearing the
+    "<shaft>_<bearing>_lbf": (n,)}, checks (the blind checks, registry.PaperCheck), judged (the bearing the
     checks judge), quick, drops (what the quick version leaves out, '' when full), folder (run
     files)."""
 
