@@ -2,7 +2,8 @@
 
 A study module below `tpjb.validation.studies` registers its function with
 `@study(name, summary, plot=None)`. The function takes `quick: bool` (a fast version for the default
-test run and `tpjb validate --quick`) and returns a StudyResult. `passed` must be decided by
+test run and `tpjb validate --quick`), optionally `output_dir` and `jobs` (see `run_study`), and
+returns a StudyResult. `passed` must be decided by
 comparing every metric against its tolerance inside the study (`check`), and the reasons for each
 tolerance stated in the study's docstring. `available()` imports every module below `studies/`
 (and nothing else) and lists what registered; `run_study` runs one, turning a crash into a failed
@@ -18,6 +19,7 @@ They are findings, not pass/fail: a study can pass while a check disagrees.
 from __future__ import annotations
 
 import importlib
+import inspect
 import math
 import pkgutil
 import time
@@ -270,14 +272,18 @@ def available() -> dict[str, Study]:
     return dict(sorted(_REGISTRY.items()))
 
 
-def run_study(name: str, quick: bool = False) -> StudyResult:
-    """Run one study; an exception becomes a failed result carrying the error text."""
+def run_study(name: str, quick: bool = False, **options) -> StudyResult:
+    """Run one study; an exception becomes a failed result carrying the error text. `options`
+    (e.g. output_dir: a folder the study may keep its run files in; jobs: parallel processes) go
+    to the studies whose function takes them by name, and are left out for the others."""
     studies = available()
     if name not in studies:
         raise KeyError(f"unknown study {name!r}; known: {', '.join(studies)}")
+    params = inspect.signature(studies[name].func).parameters
+    given = {k: v for k, v in options.items() if k in params}
     t0 = time.perf_counter()
     try:
-        result = studies[name].func(quick=quick)
+        result = studies[name].func(quick=quick, **given)
     except Exception as exc:  # a crash is an honest FAIL, reported with its reason
         result = StudyResult(name=name, passed=False, status="error",
                              message=f"error: {type(exc).__name__}: {exc}\n{traceback.format_exc()}")

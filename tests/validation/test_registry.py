@@ -108,3 +108,20 @@ def test_check_judges_each_toleranced_metric_against_its_target():
     assert not ok and msg.startswith("a = 1 ")
     ok, _ = check({"a": math.nan}, {"a": 1.0})                     # a NaN metric fails
     assert not ok
+
+
+def test_run_study_passes_only_the_options_a_study_takes(monkeypatch):
+    seen = {}
+
+    def plain(quick=False):
+        return StudyResult("plain", True)
+
+    def with_folder(quick=False, output_dir=None):
+        seen["output_dir"] = output_dir
+        return StudyResult("with-folder", True)
+
+    monkeypatch.setitem(_REGISTRY, "plain", Study("plain", "test", plain))
+    monkeypatch.setitem(_REGISTRY, "with-folder", Study("with-folder", "test", with_folder))
+    assert run_study("plain", output_dir="/x", jobs=2).status == "passed"
+    assert run_study("with-folder", output_dir="/x", jobs=2).status == "passed"
+    assert seen == {"output_dir": "/x"}

@@ -8,7 +8,9 @@ table (`tpjb.validation.report`); the full metrics are there and in the JSON, no
 --json PATH writes the JSON alone; with "-" it goes to stdout and the table to stderr. Progress
 (which study runs) goes to stderr: a bar on a terminal, one line per finished study in a log. The
 built-in case files each study reads are recorded for the report's provenance
-(`tpjb.validation.provenance`). Exit code 1 when a study fails, 2 for an unknown study.
+(`tpjb.validation.provenance`). The report folder and `--jobs N` are passed to the studies that
+take them (`registry.run_study` options: a study may keep its run files below the report folder,
+and run its transients in N processes). Exit code 1 when a study fails, 2 for an unknown study.
 """
 
 from __future__ import annotations
@@ -80,7 +82,7 @@ def _cmd_validate(args) -> int:
         for name in names:
             bar.set_postfix_str(name)
             with provenance.CaseReads() as reads:
-                r = registry.run_study(name, quick=args.quick)
+                r = registry.run_study(name, quick=args.quick, output_dir=args.report, jobs=args.jobs)
             r.cases = _cases_of(set(r.cases) | reads.names)
             results.append(r)
             if not bar.on_terminal:
@@ -121,4 +123,7 @@ def register(subparsers) -> None:
     p.add_argument("--report", metavar="DIR",
                    help="write DIR/report.html (self-contained: figures, metrics, tables, "
                         "provenance), DIR/results.json and a CSV per study table")
+    p.add_argument("--jobs", type=int, default=None, metavar="N",
+                   help="parallel processes for studies that run many transients "
+                        "(default: the cores)")
     p.set_defaults(func=_cmd_validate)

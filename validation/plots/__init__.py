@@ -14,4 +14,5 @@ Every figure is written by `figure.save` (atomic: temporary file, then `os.repla
 | `stability`    | studies `compressor-stability`, `instability-growth` |
 | `backbone`     | study `backbone` (effective K, C vs orbit size; film / pivot split) |
 | `sensitivity`  | studies `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
+| `paper_compressor` | study `paper-compressor` |
 """

@@ -1,5 +1,6 @@
 """tpjb.validation.studies.compressor --
-the reconstructed compressor against the published numbers, and the film-suction what-if.
+the reconstructed compressor against the published numbers, the film-suction what-if, and the
+paper's case study predicted blind.
 
 | module           | study                       | job |
 |------------------|-----------------------------|-----|
@@ -7,4 +8,8 @@ the reconstructed compressor against the published numbers, and the film-suction
 | `redesign_sweep` | `redesign-sweep`             | the paper's parametric study as a sweep: rank of the alternate bearings, local pool vs Dask cluster |
 | `reconstruction` | `compressor-reconstruction` | the reconstructed rotor against the published weight, statics and critical-speed shifts |
 | `suction`        | `compressor-suction`        | what film suction (p_cav < 0) does to the original compressor |
+| `paper_compressor` | `paper-compressor`        | the paper's case study as one command: 12 startups, 3 steady runs, the linear line and the 1987 study of the three configurations, and the blind checks of the paper's statements |
+| `paper_compressor_runs` | (runs of `paper-compressor`) | run specifications, content keys, result files, reuse and resume, parallel processes |
+| `paper_compressor_results` | (results of `paper-compressor`) | typed per-run results read from the run files (speed response, steady orbit) |
+| `paper_compressor_checks` | (checks of `paper-compressor`) | one rule per qualitative statement of the paper, with its verdict and numbers |
 """
