@@ -34,10 +34,15 @@ pivot load, rattle spike, minimum film).
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import json
 import math
 import os
+import platform
+import subprocess
 import tempfile
+import zipfile
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -65,6 +70,38 @@ def normalize_status(status: str) -> str:
     if status not in STATUSES:
         raise InputError("status", status, f"one of {STATUSES} (or legacy {tuple(LEGACY_STATUS)})")
     return status
+
+
+@functools.lru_cache(maxsize=None)
+def provenance() -> dict:
+    """Versions a result file records so it can be traced: Python, NumPy, SciPy, numba and the git
+    revision of the source tree the package runs from ('unknown' outside a git checkout; a
+    '+dirty' suffix when that tree has uncommitted changes to tracked files). Read once."""
+    import numba
+    import scipy
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    try:
+        rev = subprocess.run(["git", "-C", here, "rev-parse", "HEAD"], capture_output=True,
+                             text=True, timeout=10, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", here, "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=10, check=True).stdout
+        rev += "+dirty" if dirty.strip() else ""
+    except (OSError, subprocess.SubprocessError):
+        rev = "unknown"
+    return {"python": platform.python_version(), "numpy": np.__version__,
+            "scipy": scipy.__version__, "numba": numba.__version__, "git_revision": rev}
+
+
+def content_checksum(arrays: dict, metadata_json: str) -> str:
+    """sha256 over the metadata JSON (without the checksum) and every array's name, dtype, shape
+    and bytes, in name order: any flipped byte or cut array changes it."""
+    h = hashlib.sha256(metadata_json.encode())
+    for name in sorted(arrays):
+        a = np.ascontiguousarray(arrays[name])
+        h.update(f"|{name}|{a.dtype.str}|{a.shape}|".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
 
 
 def software_version() -> str:
@@ -168,10 +205,16 @@ def save_arrays(path, arrays: dict, metadata: dict, units: dict) -> str:
     if not path.endswith(".npz"):
         path += ".npz"
     meta = dict(metadata)
+    meta.pop("checksum_verified", None)
     meta.setdefault("format", FORMAT)
     meta.setdefault("software_version", software_version())
+    meta.setdefault("provenance", provenance())
     meta["units"] = units
-    write_atomic(path, lambda fh: np.savez(fh, metadata=np.array(json.dumps(meta)), **arrays))
+    text = json.dumps(meta)
+    arrays = {k: np.asarray(v) for k, v in arrays.items()}
+    checksum = np.array(content_checksum(arrays, text))
+    write_atomic(path, lambda fh: np.savez(fh, metadata=np.array(text), checksum=checksum,
+                                           **arrays))
     return path
 
 
@@ -200,16 +243,32 @@ def write_atomic(path, data) -> str:
 
 
 def load_arrays(path, names) -> tuple[dict, dict]:
-    """(arrays, metadata) of a file written by `save_arrays`; InputError if it is not one."""
+    """(arrays, metadata) of a file written by `save_arrays`; InputError if it is not one, or if it
+    is truncated or corrupted (unreadable, or its content does not match its stored checksum).
+    metadata["checksum_verified"]: True when the file carried a checksum and it matched; False for
+    a file written before checksums were stored (loads as a result; `restore` refuses it as a
+    checkpoint)."""
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise InputError("path", path, "an existing .npz written by a tpjb result's save()")
-    with np.load(path, allow_pickle=False) as data:
-        missing = [k for k in tuple(names) + ("metadata",) if k not in data.files]
-        if missing:
-            raise InputError("path", path, f"a tpjb transient file (missing {missing})")
-        meta = json.loads(str(data["metadata"]))
-        arrays = {k: np.array(data[k]) for k in names}
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            missing = [k for k in tuple(names) + ("metadata",) if k not in data.files]
+            if missing:
+                raise InputError("path", path, f"a tpjb transient file (missing {missing})")
+            text = str(data["metadata"])
+            stored = str(data["checksum"]) if "checksum" in data.files else None
+            arrays = {k: np.array(data[k]) for k in names}
+    except (zipfile.BadZipFile, EOFError, OSError, ValueError, KeyError) as exc:
+        if isinstance(exc, InputError):
+            raise
+        raise InputError("path", path, f"a readable tpjb result file (it is truncated or corrupted: "
+                                       f"{type(exc).__name__})") from None
+    if stored is not None and content_checksum(arrays, text) != stored:
+        raise InputError("path", path, "a file whose content matches its stored sha256 checksum "
+                                       "(it is corrupted; not used)")
+    meta = json.loads(text)
+    meta["checksum_verified"] = stored is not None
     if meta.get("format") != FORMAT:
         raise InputError("format", meta.get("format"), f"'{FORMAT}'")
     return arrays, meta

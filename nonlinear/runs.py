@@ -193,6 +193,9 @@ class Integrator:
         """Continue from a checkpoint: a result with `resume_state()` in metadata["resume"],
         written during the same run (same system, state size and run identity)."""
         ck = self.result_type.load(path)
+        if not ck.metadata.get("checksum_verified"):
+            raise InputError("checkpoint", os.fspath(path),
+                             "a checkpoint carrying its sha256 checksum (written by this version)")
         st = ck.metadata.get("resume")
         same = st is not None and st["n_y"] == self.y.size and all(
             k in st and abs(st[k] - v) <= 1e-12 * max(1.0, abs(v))

@@ -163,3 +163,37 @@ def test_machine_contact_message_names_bearing_pad_and_speed():
     name = ms.blocks[1].bearing.name
     assert f"bearing {name!r} pad 2" in msg and "h <= 0" in msg and "nan" not in msg
     assert "at 5730 rpm" in msg                       # t = 0: Omega_0 = 600 rad/s
+
+
+def test_a_corrupted_or_unverified_checkpoint_is_refused(tmp_path):
+    """A checkpoint whose bytes changed (one flipped byte in the state array) or that carries no
+    checksum (written as np.savez alone) is refused with the project's InputError, never used."""
+    import json
+
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.nonlinear.machine_system import MachineSystem
+    from tpjb.nonlinear.runs import MachineIntegrator
+
+    mach = _alternate_machine()
+    ms = MachineSystem(mach, 600.0, cells=12, cutoff=1800.0)
+    y0 = np.zeros(ms.layout.size)
+    integ = MachineIntegrator(ms, y0, 0.02)
+    integ.advance(10 * integ.dt_out)
+    ck = tmp_path / "ck.npz"
+    good = integ.result("running", "", {"resume": integ.resume_state()})
+    good.save(ck)
+    MachineIntegrator(ms, y0, 0.02).restore(ck)           # the intact file restores
+    data = bytearray(ck.read_bytes())
+    needle = np.ascontiguousarray(good.state[-1]).tobytes()[:16]
+    i = bytes(data).find(needle)
+    assert i > 0
+    data[i + 3] ^= 0x01
+    ck.write_bytes(bytes(data))
+    with pytest.raises(InputError, match="checksum|corrupted"):
+        MachineIntegrator(ms, y0, 0.02).restore(ck)
+    old = tmp_path / "old.npz"
+    meta = dict(good.metadata, format="tpjb-transient-1", units={})
+    np.savez(old, metadata=np.array(json.dumps(meta)),
+             **{k: getattr(good, k) for k in good.ARRAY_FIELDS})
+    with pytest.raises(InputError, match="checkpoint"):
+        MachineIntegrator(ms, y0, 0.02).restore(old)
