@@ -154,11 +154,11 @@ def cst_from_sus(sus: float, temperature_f: float = 100.0) -> float:
     (inverse of `sus_from_cst`)."""
     # The D2161 equation is monotone for nu >= 1.81 cSt (32.0 SUS at 100 F); at other temperatures
     # the lower end of the range moves with the temperature factor.
-    lowest = sus_from_cst(1.81, temperature_f)
-    if not (math.isfinite(sus) and sus >= lowest):
+    lowest, highest = sus_from_cst(1.81, temperature_f), sus_from_cst(1.0e5, temperature_f)
+    if not (math.isfinite(sus) and lowest <= sus <= highest):
         raise InputError("viscosity", f"{sus} SSU",
-                         f"at least {lowest:.2f} SSU at {temperature_f:g} F (ASTM D2161 range, "
-                         f"nu >= 1.81 cSt)")
+                         f"{lowest:.2f} to {highest:.6g} SSU at {temperature_f:g} F (ASTM D2161 "
+                         f"range, 1.81 cSt <= nu <= 1e5 cSt)")
     return brentq(lambda nu: sus_from_cst(nu, temperature_f) - sus, 1.81, 1.0e5, xtol=1e-12)
 
 

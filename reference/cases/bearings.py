@@ -34,6 +34,20 @@ from tpjb.reference.cases.schema import Table
 TWO_PI = 2.0 * math.pi
 # Film theory needs h << R; a pad clearance above this fraction of the radius is a units slip.
 MAX_CLEARANCE_RATIO = 0.05
+# Sanity bounds (SI) that catch unit slips and absurd sizes without restricting real bearings:
+# journal diameters from instrument bearings (a few mm) to the largest turbine-generator bearings
+# (about 1 m); clearance ratios C_b/R of real oil bearings are 1e-3 .. 3e-3, so 1e-5 is a hundred
+# times tighter than any; industrial tilting-pad bearings have 3 .. 12 pads of 30 .. 120 degrees;
+# MAX_SPEED as for machine cases (about 190,000 rpm); lubricant temperatures -100 .. 400 C and
+# dynamic viscosities 1e-6 .. 100 Pa s (from light gases' 1e-5 to heavy greases).
+DIAMETER_RANGE = (1.0e-3, 5.0)          # m
+MAX_LENGTH_TO_DIAMETER = 4.0
+MIN_CLEARANCE_RATIO = 1.0e-5
+MAX_PADS = 16
+MIN_PAD_ARC = math.radians(5.0)         # rad
+MAX_SPEED = 2.0e4                       # rad/s
+TEMPERATURE_RANGE = (173.15, 673.15)    # K
+VISCOSITY_RANGE = (1.0e-6, 100.0)       # Pa s
 # Bearing dataclass field -> key path inside [bearing.<name>] (for relocating its InputErrors).
 _BEARING_KEYS = {
     "kind": "kind", "n_pads": "pads.count", "pad_arc": "pads.arc", "diameter": "geometry.diameter",
@@ -163,18 +177,24 @@ def parse_lubricant(table: Table) -> Lubricant:
     name = table.string("name", "")
     temperature = None
     if has_nu or table.has("temperature"):
-        table.quantity("temperature", "temperature", required=True)  # checks units and range
+        table.quantity("temperature", "temperature", required=True,  # checks units and range
+                       minimum=TEMPERATURE_RANGE[0], maximum=TEMPERATURE_RANGE[1])
         temperature = table.raw_value("temperature")
     if has_nu:
         density = table.quantity("density", "density", required=True, minimum=0.0,
                                  exclusive_minimum=True)
         nu = table.kinematic_viscosity("kinematic_viscosity", temperature)
         viscosity = nu * density
+        if not VISCOSITY_RANGE[0] <= viscosity <= VISCOSITY_RANGE[1]:
+            raise table.error("kinematic_viscosity", table.raw_value("kinematic_viscosity"),
+                              f"a viscosity with kinematic_viscosity x density in "
+                              f"[{VISCOSITY_RANGE[0]:g}, {VISCOSITY_RANGE[1]:g}] Pa*s (here "
+                              f"{viscosity:.6g} Pa*s)")
         label = f"{table.raw_value('kinematic_viscosity')} at {temperature}"
     else:
         density = table.quantity("density", "density", 860.0, minimum=0.0, exclusive_minimum=True)
-        viscosity = table.quantity("viscosity", "dynamic_viscosity", minimum=0.0,
-                                   exclusive_minimum=True)
+        viscosity = table.quantity("viscosity", "dynamic_viscosity", minimum=VISCOSITY_RANGE[0],
+                                   maximum=VISCOSITY_RANGE[1])
         label = f"{table.raw_value('viscosity')}" + (f" at {temperature}" if temperature else "")
     cavitation = table.quantity("cavitation_pressure", "pressure", 0.0, maximum=0.0)
     table.finish()
@@ -274,8 +294,8 @@ def _check_spacing(pads: Table, angles: tuple[float, ...], pad_arc: float) -> No
 
 def _parse_pads(pads: Table, kind: str) -> dict:
     """[bearing.<n>.pads] -> Bearing keyword arguments (count, arc, offset, pad body, tapers)."""
-    count = pads.integer("count", minimum=2)
-    arc = pads.quantity("arc", "angle", minimum=0.0, exclusive_minimum=True)
+    count = pads.integer("count", minimum=2, maximum=MAX_PADS)
+    arc = pads.quantity("arc", "angle", minimum=MIN_PAD_ARC)
     arc_text = pads.raw_value("arc")
     if not count * arc < TWO_PI:
         raise pads.error("arc", arc_text,
@@ -352,9 +372,12 @@ def parse_bearing(table: Table, name: str, lubricant: Lubricant | None = None,
     args: dict = {"name": name, "kind": kind, "rotation": rotation,
                   "cells": table.integer("cells", 40, minimum=4, maximum=4096)}
     geometry = table.table("geometry")
-    args["diameter"] = _positive_length(geometry, "diameter", required=True)
-    args["length"] = _positive_length(geometry, "length", required=True)
-    args["set_clearance"] = _positive_length(geometry, "set_clearance", required=True)
+    args["diameter"] = geometry.quantity("diameter", "length", minimum=DIAMETER_RANGE[0],
+                                         maximum=DIAMETER_RANGE[1])
+    args["length"] = geometry.quantity("length", "length", minimum=0.0, exclusive_minimum=True,
+                                       maximum=MAX_LENGTH_TO_DIAMETER * args["diameter"])
+    args["set_clearance"] = geometry.quantity(
+        "set_clearance", "length", minimum=MIN_CLEARANCE_RATIO * 0.5 * args["diameter"])
     if kind == "plain":
         args.update(n_pads=1, pad_arc=TWO_PI)
         _reject_unused(geometry, ("preload",), "a plain bearing has no preload")
@@ -407,7 +430,8 @@ def parse_operating(table: Table, bearing_names) -> Operating:
     "770 lbf" -> (0, -770 lbf), "-145 lbf" is upward; or a vector ["Fx", "Fy"] in the bearing
     frame) and [operating.journal_mass] with one mass (> 0) per bearing."""
     names = list(bearing_names)
-    speed = table.quantity("speed", "speed", minimum=0.0, exclusive_minimum=True)
+    speed = table.quantity("speed", "speed", minimum=0.0, exclusive_minimum=True,
+                           maximum=MAX_SPEED)
     rotating = table.quantities("rotating_loads", "force", (), minimum=0.0)
     static_t = table.table("static_load")
     static = {}
@@ -435,8 +459,11 @@ def parse_case_header(root: Table) -> dict:
         raise case.error("extends", case.raw_value("extends"),
                          "resolved before parsing: load the file with tpjb.reference.cases.load "
                          "(or read), which merges it onto its base")
+    name = case.string("name")
+    if not name.strip():
+        raise case.error("name", name, "a non-empty case name")
     header = {
-        "name": case.string("name"),
+        "name": name,
         "summary": case.string("summary"),
         "kind": case.string("kind", choices=("bearing", "machine")),
         "description": case.string("description", ""),

@@ -41,6 +41,7 @@ file, the key path, the value as written and the allowed range; unknown keys are
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -56,6 +57,7 @@ from tpjb.reference.cases.schema import Table
 # Sanity bounds (SI) that catch unit slips without restricting real machines.
 MAX_SHAFT_LENGTH = 50.0          # m, a whole shaft section
 MAX_DIAMETER = 5.0               # m
+MIN_DIAMETER = 1.0e-3            # m, a shaft section thinner than 1 mm is a units slip here
 MAX_ELEMENTS = 200               # FE elements per section
 MAX_SPEED = 2.0e4                # rad/s (about 190,000 rpm)
 
@@ -123,6 +125,21 @@ class MachineCase:
 
 
 # ---- helpers ------------------------------------------------------------------------------------
+def _located(parse):
+    """`parse(table, ...)` with the InputErrors the dataclasses of `tpjb.nonlinear.rotor` raise
+    (field, value, rule; no file) re-issued at their key path inside `table` and its file."""
+    @functools.wraps(parse)
+    def wrapper(table, *args, **kwargs):
+        try:
+            return parse(table, *args, **kwargs)
+        except InputError as exc:
+            if exc.source is not None or table is None:
+                raise
+            raise InputError(table.key_path(exc.field), exc.value, exc.allowed,
+                             table.source) from None
+    return wrapper
+
+
 def _pair(table: Table, key: str, dimension: str, default):
     """A value or a [x, y] pair of `dimension`, each >= 0, as an (x, y) tuple of SI floats."""
     if not table.has(key):
@@ -142,6 +159,7 @@ def _station_index(table: Table, key: str, stations: Mapping[str, int], default=
 
 
 # ---- rotor --------------------------------------------------------------------------------------
+@_located
 def parse_material(table: Table) -> Material:
     """[rotor.material]: density, youngs_modulus, poisson (0 <= nu < 0.5), name (opt.)."""
     mat = Material(name=table.string("name", "steel"),
@@ -155,6 +173,7 @@ def parse_material(table: Table) -> Material:
     return mat
 
 
+@_located
 def parse_rotor(table: Table) -> tuple[Rotor, dict]:
     """[rotor] -> (Rotor, stations name -> index). Each [[rotor.shaft]] section is split into
     `elements` equal Timoshenko elements; its far-end station gets the name `end`."""
@@ -168,8 +187,7 @@ def parse_rotor(table: Table) -> tuple[Rotor, dict]:
     for sec in sections:
         length = sec.quantity("length", "length", minimum=0.0, exclusive_minimum=True,
                               maximum=MAX_SHAFT_LENGTH)
-        do = sec.quantity("outer_diameter", "length", minimum=0.0, exclusive_minimum=True,
-                          maximum=MAX_DIAMETER)
+        do = sec.quantity("outer_diameter", "length", minimum=MIN_DIAMETER, maximum=MAX_DIAMETER)
         di = sec.quantity("inner_diameter", "length", 0.0, minimum=0.0)
         if not di < do:
             raise sec.error("inner_diameter", sec.raw_value("inner_diameter"),
@@ -244,6 +262,7 @@ def _bearing_models(root: Table, source: str) -> tuple[dict, str]:
     return models, source
 
 
+@_located
 def parse_housing(table: Table | None) -> Housing:
     """[supports.<n>.housing]: kind = "rigid" (default when absent) or "flexible" with mass
     (> 0), stiffness and damping (value or [x, y])."""
@@ -263,6 +282,7 @@ def parse_housing(table: Table | None) -> Housing:
     return housing
 
 
+@_located
 def parse_supports(table: Table, stations: Mapping[str, int], models: Mapping) -> tuple:
     """[supports.<n>] tables -> BearingSupports, in file order."""
     out = []
@@ -293,6 +313,7 @@ def parse_supports(table: Table, stations: Mapping[str, int], models: Mapping) -
     return tuple(out)
 
 
+@_located
 def parse_casing(table: Table | None, z_max: float) -> Casing | None:
     """[casing] -> Casing (None when absent). z_cg and support z within [-z_max, 2 z_max] of the
     shaft (a casing extends a little beyond the shaft ends; wider is a units slip)."""
@@ -314,6 +335,7 @@ def parse_casing(table: Table | None, z_max: float) -> Casing | None:
     return Casing(mass=mass, inertia=inertia, z_cg=z_cg, supports=tuple(supports))
 
 
+@_located
 def parse_operating(table: Table, stations: Mapping[str, int]) -> MachineOperating:
     """[operating]: rated_speed (> 0), startup_start / startup_end (opt., together, start < end),
     [[operating.unbalance]] name, station, amounts (array, each >= 0), phase (opt.)."""
@@ -355,8 +377,9 @@ def load_machine(raw: dict, source: str) -> MachineCase:
     casing = parse_casing(root.table("casing", required=False), rotor.station_z[-1])
     operating = parse_operating(root.table("operating"), stations)
     root.finish()
-    machine = Machine(name=header["name"], rotor=rotor, bearings=supports, casing=casing,
-                      stations=FrozenMap(stations), rated_speed=operating.rated_speed)
+    machine = _located(lambda _: Machine(
+        name=header["name"], rotor=rotor, bearings=supports, casing=casing,
+        stations=FrozenMap(stations), rated_speed=operating.rated_speed))(root)
     return MachineCase(name=header["name"], summary=header["summary"], source=source,
                        machine=machine, operating=operating, sources=FrozenMap(root.sources),
                        description=header.get("description", ""),
