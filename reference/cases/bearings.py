@@ -47,6 +47,10 @@ MAX_PADS = 16
 MIN_PAD_ARC = math.radians(5.0)         # rad
 MAX_SPEED = 2.0e4                       # rad/s
 TEMPERATURE_RANGE = (173.15, 673.15)    # K
+# Hertz pivots: a ball or crown radius of at least 1 mm and a modulus of at least 1 GPa (the
+# softest pivot materials, engineering polymers, are 2-4 GPa; steel 207 GPa).
+MIN_PIVOT_RADIUS = 1.0e-3               # m
+MIN_PIVOT_MODULUS = 1.0e9               # Pa
 VISCOSITY_RANGE = (1.0e-6, 100.0)       # Pa s
 # Bearing dataclass field -> key path inside [bearing.<name>] (for relocating its InputErrors).
 _BEARING_KEYS = {
@@ -219,12 +223,12 @@ def parse_pivot(table: Table | None, bearing_kind: str = "tilting") -> Pivot:
     kind = table.string("kind", choices=PIVOT_KINDS)
     args: dict = {"kind": kind}
     if kind in ("sphere", "ball_socket"):
-        args["radius"] = _positive_length(table, "radius", required=True)
-        args["modulus"] = table.quantity("modulus", "modulus", minimum=0.0, exclusive_minimum=True)
+        args["radius"] = table.quantity("radius", "length", minimum=MIN_PIVOT_RADIUS)
+        args["modulus"] = table.quantity("modulus", "modulus", minimum=MIN_PIVOT_MODULUS)
         args["poisson"] = table.number("poisson", minimum=0.0, maximum=0.5,
                                        exclusive_maximum=True)
         args["housing_modulus"] = table.quantity("housing_modulus", "modulus", args["modulus"],
-                                                 minimum=0.0, exclusive_minimum=True)
+                                                 minimum=MIN_PIVOT_MODULUS)
         args["housing_poisson"] = table.number("housing_poisson", args["poisson"], minimum=0.0,
                                                maximum=0.5, exclusive_maximum=True)
         if kind == "ball_socket":

@@ -15,7 +15,10 @@ code; `build_parser` discovers them (`cases` and `validate` first, the rest by n
 
 Every command that takes a case also takes `--model KEY=VALUE,...` (`_model_option`: the
 paper-literal model options, as a variant case file). Bad input is an `InputError`: `main` prints
-it on one line and returns 2.
+it on one line and returns 2; so do a bad option (argparse's usage error, on one line) and a
+computation that stops for a physical reason the command does not handle itself (`SimulationError`:
+no equilibrium, film contact). Output paths and counts are checked (`_checks`) before a command
+starts.
 """
 
 from __future__ import annotations
@@ -28,11 +31,18 @@ import sys
 _FIRST = ("cases", "validate")
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line (and exit status 2, as argparse's)."""
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: {' '.join(str(message).split())} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     import tpjb.validation.cli as pkg
 
-    parser = argparse.ArgumentParser(prog="tpjb", description="Tilting-pad journal bearing models")
-    sub = parser.add_subparsers(dest="command", required=True)
+    parser = _Parser(prog="tpjb", description="Tilting-pad journal bearing models")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     names = sorted(info.name for info in pkgutil.iter_modules(pkg.__path__)
                    if not info.name.startswith("_"))      # _modules are helpers, not commands
     for name in [n for n in _FIRST if n in names] + [n for n in names if n not in _FIRST]:
@@ -46,17 +56,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from tpjb.nonlinear.errors import InputError
+    from tpjb.nonlinear.errors import InputError, SimulationError
 
     args = build_parser().parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)   # the command line, for reports
     try:
-        from tpjb.validation.cli import _model_option
+        from tpjb.validation.cli import _checks, _model_option
 
+        _checks.check(args)
         _model_option.apply(args)
         return args.func(args)
-    except InputError as exc:
-        print(f"tpjb {args.command}: {exc}", file=sys.stderr)
+    except (InputError, SimulationError) as exc:
+        print(f"tpjb {args.command}: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
 
 

@@ -60,8 +60,10 @@ def parse_speeds(text: str, field: str = "--speed") -> np.ndarray:
     try:
         if ":" in body:
             a, b, s = (float(x) for x in body.split(":"))
-            if not (s > 0 and b >= a):
+            if not (s > 0 and b >= a and math.isfinite(b)):
                 raise ValueError
+            if (b - a) / s > 100_000:
+                raise InputError(field, text, "between 1 and 100000 speeds >= 0")
             vals = np.arange(a, b + 1e-9 * max(abs(b), 1.0) + s * 1e-9, s)
         else:
             vals = np.array([float(x) for x in body.split(",")])

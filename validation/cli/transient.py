@@ -34,6 +34,38 @@ from tpjb.reference.units import LBF, MIL, OZ_IN
 
 
 
+def _speed(text, flag: str, allow_zero: bool = False) -> float:
+    """A shaft speed option in rad/s: finite, > 0 (>= 0 with `allow_zero`), at most 2e4 rad/s
+    (about 190,000 rpm, the case files' bound)."""
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.reference import units
+
+    w = units.to_si(text, "speed", flag)
+    if not ((w >= 0.0 if allow_zero else w > 0.0) and w <= 2.0e4):
+        raise InputError(flag, text, f"a speed {'>=' if allow_zero else '>'} 0 and at most "
+                         "2e4 rad/s (about 190,000 rpm)")
+    return w
+
+
+def _settle(text) -> float:
+    """--settle in s, >= 0."""
+    from tpjb.nonlinear.errors import InputError
+    from tpjb.reference import units
+
+    t = units.to_si(text, "time", "--settle")
+    if not t >= 0.0:
+        raise InputError("--settle", text, "a time >= 0, e.g. '3s'")
+    return t
+
+
+def _check_station(case: str, station: str) -> None:
+    """The unbalance station exists in the machine case (checked before a run starts)."""
+    from tpjb.linear.statespace import unbalance_at
+    from tpjb.validation.pipeline.machine_runs import machine_case
+
+    unbalance_at(machine_case(case).machine, station, 0.0)
+
+
 def _progress(args):
     """The `progress` argument of a run: False with --no-progress, else the progress display of
     `tpjb.validation.progress` (a bar on a terminal, plain lines in a log)."""
@@ -49,7 +81,7 @@ def _cmd_orbit(args) -> int:
     from tpjb.validation.pipeline.bearing_runs import (bearing_case, orbit_from_equilibrium,
                                                        table1_system)
 
-    speed = units.to_si(args.speed, "speed", "--speed") if args.speed else None
+    speed = _speed(args.speed, "--speed") if args.speed else None
     load = units.to_si(args.rotating_load, "force", "--rotating-load", default_unit="lbf")
     system = table1_system(load, speed=speed, cells=args.cells, case=args.case)
     try:
@@ -101,6 +133,8 @@ def parse_unbalances(text: str) -> tuple[list[float], str]:
         raise InputError("--unbalance", text, "comma-separated numbers then a unit") from None
     if not values:
         raise InputError("--unbalance", text, "at least one amount")
+    if not all(math.isfinite(v) and v >= 0.0 for v in values):
+        raise InputError("--unbalance", text, "finite amounts >= 0")
     return [units.to_si(f"{v} {unit}", "unbalance", "--unbalance") for v in values], station
 
 
@@ -125,13 +159,14 @@ def _cmd_simulate(args) -> int:
     from tpjb.reference import units
     from tpjb.validation.pipeline.machine_runs import machine_case, steady_run
 
-    speed = units.to_si(args.speed, "speed", "--speed")
+    speed = _speed(args.speed, "--speed")
     amounts, station = parse_unbalances(args.unbalance)
     if len(amounts) != 1:
         print("tpjb simulate: give one unbalance amount", file=sys.stderr)
         return 2
+    _check_station(args.case, station)
     try:
-        settle = units.to_si(args.settle, "time", "--settle")
+        settle = _settle(args.settle)
         p_cav = _cavitation_pressure(args)
         result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
                             progress=_progress(args), settle_time=settle, start=args.start,
@@ -208,22 +243,26 @@ def _cavitation_pressure(args) -> float | None:
 def _cmd_startup(args) -> int:
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
+    from tpjb.nonlinear.errors import InputError
     from tpjb.nonlinear.results import MachineResult, speed_response
     from tpjb.reference import units
     from tpjb.validation import progress
 
     amounts, station = parse_unbalances(args.unbalance)
-    start = units.to_si(args.from_speed, "speed", "--from")
-    end = units.to_si(args.to_speed, "speed", "--to")
+    start = _speed(args.from_speed, "--from", allow_zero=True)
+    end = _speed(args.to_speed, "--to", allow_zero=True)
+    if start == end:
+        raise InputError("--to", args.to_speed, f"a speed other than --from {args.from_speed!r}")
     rate = units.to_si(args.rate, "angular_acceleration", "--rate")
     if not rate > 0:
         print("tpjb startup: --rate must be > 0", file=sys.stderr)
         return 2
+    _check_station(args.case, station)
     rate = math.copysign(rate, end - start)
+    settle = _settle(args.settle)
+    p_cav = _cavitation_pressure(args)
     os.makedirs(args.out, exist_ok=True)
     labels = [f"{a / OZ_IN:g} oz in" for a in amounts]
-    settle = units.to_si(args.settle, "time", "--settle")
-    p_cav = _cavitation_pressure(args)
     jobs = [(args.case, a, station, start, end, rate, args.cells,
              os.path.join(args.out, f"startup_{args.case}_{a / OZ_IN:g}ozin.npz"), settle,
              args.resume, p_cav)

@@ -1,0 +1,211 @@
+"""Fuzzed command lines: every bad argument ends in exit status 2 and one line on stderr, before any
+long computation starts.
+
+Each example is one `tpjb` command with its arguments drawn from good and bad values, at least one
+bad: speed ranges with a zero step, reversed, unparsable or with units of another dimension;
+quantities with wrong units; unbalance specs naming no station of the case; output paths in a
+missing folder that cannot be made, a read-only folder (/proc, where nobody can create
+files), under a file, or naming a
+folder; out-of-range counts. The command runs in-process (`tpjb.validation.cli.main`) under a wall
+time budget, `BUDGET_S`: a bad argument found only after the computation would take minutes for
+these commands (a 7000-speed coefficient sweep, a startup ramp), so returning within the budget
+shows that it was refused before the computation started.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import os
+import signal
+import time
+
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+from tpjb.validation.cli import main
+
+# Time to parse the arguments, load one case file and refuse: well under a second once the modules
+# are imported (the `folder` fixture imports them first); 30 s leaves room for a shared machine
+# under load. Every command below with valid arguments runs for many minutes (e.g. 6500 bearing
+# equilibria and linearisations, a 1 rpm/s startup ramp, 1e5 revolutions).
+BUDGET_S = 30.0
+MISSING = "/proc/tpjb-missing/out"      # a missing folder that cannot be made
+READ_ONLY = "/proc/tpjb-out"            # no file can be created in /proc, not even by root
+
+BAD_SPEED_RANGES = ("500:7000:0", "7000:500:50", "abc", "", "1:2", "nan", "1e400", "0:1e9:1e-9",
+                    "500 lbf:7000 lbf:50 lbf", "-500", "3600 Hz", "500:7000:-50", "::")
+BAD_SPEEDS = ("3600 lbf", "abc", "3600 Hz", "-3600 rpm", "1e12 rpm", "nan rpm", "")
+BAD_FORCES = ("2000 m", "abc", "2000 rpm", "nan lbf")
+BAD_UNBALANCES = ("4.5 oz*in @ nowhere", "4.5 lbf @ impeller", "@", "abc @ impeller",
+                  "-5 oz*in @ impeller", "5 oz*in @ impeller @ 3 lbf", "5 oz*in @ 99999",
+                  "oz*in @ impeller", "5 oz*in @")
+BAD_RATES = ("300 rpm", "0 rpm/s", "-300 rpm/s", "abc")
+BAD_TIMES = ("3 lbf", "-1 s", "abc")
+BAD_COUNTS = ("0", "-3", "100000000", "abc", "1.5")
+
+
+def _bad_paths(tmp, suffix: str):
+    a_file = os.path.join(tmp, "a_file")
+    return (f"{MISSING}/x{suffix}", f"{READ_ONLY}/x{suffix}", f"{READ_ONLY}{suffix}",
+            f"{a_file}/x{suffix}", tmp, "")
+
+
+def _commands(tmp):
+    """(name, [(option or None for a positional, good value, bad values)]) per command."""
+    good = lambda suffix: os.path.join(tmp, f"good{suffix}")    # noqa: E731
+    return {
+        "coefficients": [(None, "table1_bearing", ("no_such_case", f"{MISSING}.toml")),
+                         ("--speed", "500:7000:1", BAD_SPEED_RANGES),
+                         ("--json", good(".json"), _bad_paths(tmp, ".json")),
+                         ("--csv", good(".csv"), _bad_paths(tmp, ".csv")),
+                         ("--plot", good(".png"), _bad_paths(tmp, ".png")),
+                         ("--whirl-ratio", "1", ("abc", "-1", "nan"))],
+        "unbalance-response": [(None, "compressor_original", ("table1_bearing",)),
+                               ("--unbalance", "4.5 oz*in @ impeller", BAD_UNBALANCES),
+                               ("--speed", "500:7000:0.07", BAD_SPEED_RANGES),
+                               ("--csv", good(".csv"), _bad_paths(tmp, ".csv")),
+                               ("--json", good(".json"), _bad_paths(tmp, ".json")),
+                               ("--plot", good(".png"), _bad_paths(tmp, ".png"))],
+        "campbell": [(None, "compressor_original", ("table1_bearing",)),
+                     ("--speed", "250:8000:0.1", BAD_SPEED_RANGES),
+                     ("--bearing-model", "pad-dofs", ("padded", "")),
+                     ("--csv", good(".csv"), _bad_paths(tmp, ".csv")),
+                     ("--modes", "8", BAD_COUNTS)],
+        "orbit": [(None, "table1_bearing", ("compressor_original", "nope")),
+                  ("--speed", "3600rpm", BAD_SPEEDS),
+                  ("--rotating-load", "2000lbf", BAD_FORCES),
+                  ("--revolutions", "100000", BAD_COUNTS),
+                  ("--cells", "400", BAD_COUNTS),
+                  ("--out", good(".npz"), _bad_paths(tmp, ".npz")),
+                  ("--plot", good(".png"), _bad_paths(tmp, ".png"))],
+        "simulate": [(None, "compressor_original", ("table1_bearing",)),
+                     ("--speed", "6300rpm", BAD_SPEEDS),
+                     ("--unbalance", "20 oz*in @ impeller", BAD_UNBALANCES + ("5,10 oz*in",)),
+                     ("--revolutions", "100000", BAD_COUNTS),
+                     ("--settle", "3s", BAD_TIMES),
+                     ("--out", good(".npz"), _bad_paths(tmp, ".npz"))],
+        "startup": [(None, "compressor_original", ("table1_bearing",)),
+                    ("--unbalance", "5,10 oz*in @ impeller", BAD_UNBALANCES),
+                    ("--from", "500rpm", BAD_SPEEDS),
+                    ("--to", "6930rpm", BAD_SPEEDS + ("500rpm",)),
+                    ("--rate", "1rpm/s", BAD_RATES),
+                    ("--settle", "3s", BAD_TIMES),
+                    ("--jobs", "1", BAD_COUNTS),
+                    ("--out", os.path.join(tmp, "runs"), (f"{READ_ONLY}/runs", READ_ONLY,
+                                                          os.path.join(tmp, "a_file"),
+                                                          os.path.join(tmp, "a_file", "runs")))],
+        "validate": [(None, "film-limits", ("no-such-study",)),
+                     ("--report", os.path.join(tmp, "report"), (READ_ONLY, f"{READ_ONLY}/r",
+                                                                os.path.join(tmp, "a_file"))),
+                     ("--json", good(".json"), _bad_paths(tmp, ".json"))],
+    }
+
+
+@st.composite
+def bad_command_lines(draw, tmp):
+    """argv of one command, each slot good or bad, at least one bad."""
+    name = draw(st.sampled_from(sorted(_commands(tmp))))
+    slots = _commands(tmp)[name]
+    bad = draw(st.sets(st.integers(0, len(slots) - 1), min_size=1, max_size=len(slots)))
+    argv = [name]
+    for i, (option, good, bads) in enumerate(slots):
+        value = draw(st.sampled_from(bads)) if i in bad else good
+        argv += [value] if option is None else [f"{option}={value}"]
+    return argv
+
+
+@contextlib.contextmanager
+def budget(seconds: float = BUDGET_S):
+    def _alarm(signum, frame):
+        raise TimeoutError(f"not refused within {seconds:g} s")
+
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def run_cli(argv) -> tuple[int, str, float]:
+    """(exit status, stderr, seconds) of one in-process `tpjb` command."""
+    err, out = io.StringIO(), io.StringIO()
+    t0 = time.perf_counter()
+    with budget(), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+        try:
+            code = main(argv)
+        except SystemExit as exc:          # argparse's usage error
+            code = exc.code
+    return code, err.getvalue(), time.perf_counter() - t0
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory):
+    from tpjb.validation.cli import build_parser
+
+    build_parser()                          # import every command module outside the budget
+    import tpjb.linear.coefficients         # noqa: F401
+    import tpjb.linear.statespace           # noqa: F401
+    import tpjb.validation.pipeline.bearing_runs  # noqa: F401
+    import tpjb.validation.pipeline.machine_runs  # noqa: F401
+    tmp = tmp_path_factory.mktemp("cli_fuzz")
+    (tmp / "a_file").write_text("not a folder")
+    return str(tmp)
+
+
+def _check(argv, folder):
+    code, err, _ = run_cli(argv)
+    lines = err.strip().splitlines()
+    assert code == 2, (argv, code, err)
+    assert len(lines) == 1 and lines[0].startswith("tpjb"), (argv, err)
+    # nothing was written: the good output paths stay absent
+    assert not any(n.startswith("good") for n in os.listdir(folder)), (argv, os.listdir(folder))
+    assert not os.path.exists(os.path.join(folder, "runs")), argv
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_bad_command_lines_exit_2_with_one_line_before_computing(folder, data):
+    _check(data.draw(bad_command_lines(folder)), folder)
+
+
+@pytest.mark.slow
+@settings(max_examples=2000, deadline=None, suppress_health_check=list(HealthCheck))
+@given(data=st.data())
+def test_bad_command_lines_many(folder, data):
+    _check(data.draw(bad_command_lines(folder)), folder)
+
+
+@pytest.mark.parametrize("argv", [
+    ["coefficients", "table1_bearing", "--speed", "500:7000:0"],
+    ["coefficients", "table1_bearing", "--speed", "7000:500:50"],
+    ["coefficients", "table1_bearing", "--speed", "abc"],
+    ["unbalance-response", "compressor_original", "--unbalance", "4.5 oz*in @ nowhere",
+     "--speed", "500:7000:50"],
+    ["coefficients", "table1_bearing", "--speed", "500:7000:1", "--json", f"{MISSING}/c.json"],
+    ["coefficients", "table1_bearing", "--speed", "500:7000:1", "--plot", f"{READ_ONLY}/c.png"],
+    ["startup", "compressor_original", "--unbalance", "5 oz*in", "--from", "500rpm", "--to",
+     "6930rpm", "--rate", "1rpm/s", "--out", f"{READ_ONLY}/runs"],
+    ["validate", "film-limits", "--report", f"{READ_ONLY}/report"],
+])
+def test_the_issues_examples_are_refused_fast(argv, folder):
+    code, err, seconds = run_cli(argv)
+    assert code == 2 and len(err.strip().splitlines()) == 1, err
+    assert seconds < BUDGET_S
+
+
+def test_read_only_folder_by_permission_bits(tmp_path):
+    """A folder without write permission (meaningful only when permission bits apply: not root)."""
+    if os.geteuid() == 0:
+        pytest.skip("root ignores permission bits; /proc stands for a read-only folder above")
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o555)
+    try:
+        code, err, _ = run_cli(["coefficients", "table1_bearing", "--speed", "3600",
+                                "--csv", str(ro / "c.csv")])
+    finally:
+        ro.chmod(0o755)
+    assert code == 2 and "read-only" in err
