@@ -123,7 +123,11 @@ def _locate(name_or_path, relative_to: str | None = None) -> tuple[object, str]:
         path = Path(text).expanduser()
         if relative_to is not None and not path.is_absolute():
             path = Path(relative_to).parent / path
-        if not path.is_file():
+        try:
+            found = path.is_file()
+        except OSError:                   # a name the file system refuses (too long)
+            found = False
+        if not found:
             where = f" (looked for {path})" if relative_to is not None else ""
             raise InputError("case file", text, f"an existing TOML file{where}")
         return path, str(path)

@@ -125,6 +125,14 @@ class MachineCase:
 
 
 # ---- helpers ------------------------------------------------------------------------------------
+def _is_file(path: Path) -> bool:
+    """True for an existing file; False also for a name the file system refuses (too long)."""
+    try:
+        return path.is_file()
+    except OSError:
+        return False
+
+
 def _located(parse):
     """`parse(table, ...)` with the InputErrors the dataclasses of `tpjb.nonlinear.rotor` raise
     (field, value, rule; no file) re-issued at their key path inside `table` and its file."""
@@ -233,7 +241,7 @@ def _bearing_models(root: Table, source: str) -> tuple[dict, str]:
         from tpjb.reference.cases import read
 
         path = Path(source).parent / file
-        if not path.is_file():
+        if not _is_file(path):
             raise mach.error("bearing_file", file, f"an existing bearing case file (looked for {path})")
         raw, bsource = read(path)
         case = parse_bearing_case(raw, bsource)

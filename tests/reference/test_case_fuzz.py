@@ -328,11 +328,12 @@ from hypothesis import HealthCheck, given, settings  # noqa: E402
 from tpjb.nonlinear.errors import InputError, SimulationError  # noqa: E402
 from tpjb.reference import cases  # noqa: E402
 
-# Wall-time budget of one example [s]. The slowest legitimate load-and-solve is a 4096-cell pad
-# film (the loader's upper bound on cells) at about 0.6 s per equilibrium on the development
-# machine; 20 s leaves room for a loaded shared machine, and a hang (a solver that does not stop)
-# exceeds any budget.
-BUDGET_S = 20.0
+# Wall-time budget of one example [s]. The slowest legitimate load-and-solve is 16 pads (the
+# loader's bound) of 4096 cells (its bound on cells) per bearing, about 16 / 4 x 0.6 s per
+# equilibrium on an idle development machine (0.6 s measured for 4 such pads); 60 s leaves room
+# for a shared machine under load (load average 11 on 2 cores was seen), and a hang (a solver that
+# does not stop) exceeds any budget.
+BUDGET_S = 60.0
 DEFAULT = settings(max_examples=250, deadline=None, derandomize=False,
                    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 SLOW = settings(DEFAULT, max_examples=2500)
@@ -505,3 +506,18 @@ def test_thin_shaft_is_an_input_error(tmp_path):
         cases.load(path)
     check_input_error(info.value, path)
     assert info.value.field == "rotor.shaft[3].outer_diameter"
+
+
+@pytest.mark.parametrize("table, key, value", [
+    ("machine", "bearing_file", "x" * 5000 + ".toml"),      # a name the file system refuses
+    ("case", "extends", "y" * 5000 + ".toml"),
+    ("case", "extends", "missing/base.toml"),
+])
+def test_unusable_file_references_are_input_errors(table, key, value, tmp_path):
+    raw = original("compressor_reduced.toml")
+    raw[table][key] = value
+    path = write_mutant(tmp_path, ("compressor_reduced.toml", raw))
+    with pytest.raises(InputError) as info:
+        cases.load(path)
+    check_input_error(info.value, path)
+    assert info.value.field == f"{table}.{key}"

@@ -91,7 +91,13 @@ def test_cavitated_pad_converges():
     diffs = np.abs(np.diff(vals))
     assert np.all(diffs[1:] <= 0.5 * diffs[:-1])
     assert diffs[-1] < 1e-2 * abs(vals[-1])
-    assert _observed_order(vals[1:]) > 1.5
+    order = _observed_order(vals[1:])
+    assert order > 1.5
+    # The 64 x 16 grid's force accuracy of 1 % (claimed by the 2-D benchmark, which times that grid
+    # on this pad state): against the Richardson extrapolation at the observed order from the two
+    # finest grids, f* = f_128 + (f_128 - f_64) / (2^p - 1).
+    f_star = vals[3] + (vals[3] - vals[2]) / (2.0**order - 1.0)
+    assert abs(vals[2] / f_star - 1.0) < 1e-2
 
 
 # ---- complementarity and bounds ---------------------------------------------------------------
