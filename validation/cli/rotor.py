@@ -195,7 +195,7 @@ def cmd_critical_map(args) -> int:
     if not 2 <= args.points <= 2000:
         raise InputError("--points", args.points, "2 <= points <= 2000")
     ratios = None
-    if args.ratios:
+    if args.ratios is not None:         # an empty --ratios is an error, not the default
         try:
             ratios = [float(r) for r in args.ratios.split(",")]
         except ValueError:

@@ -81,7 +81,7 @@ def _cmd_orbit(args) -> int:
     from tpjb.validation.pipeline.bearing_runs import (bearing_case, orbit_from_equilibrium,
                                                        table1_system)
 
-    speed = _speed(args.speed, "--speed") if args.speed else None
+    speed = _speed(args.speed, "--speed") if args.speed is not None else None   # "" is an error
     load = units.to_si(args.rotating_load, "force", "--rotating-load", default_unit="lbf")
     system = table1_system(load, speed=speed, cells=args.cells, case=args.case)
     try:

@@ -27,8 +27,9 @@ from tpjb.validation.cli import main
 
 # Time to parse the arguments, load one case file and refuse: well under a second once the modules
 # are imported (the `folder` fixture imports them first); 30 s leaves room for a shared machine
-# under load. Every command below with valid arguments runs for many minutes (e.g. 6500 bearing
-# equilibria and linearisations, a 1 rpm/s startup ramp, 1e5 revolutions).
+# under load. The commands below with valid arguments run for many minutes (e.g. 6500 bearing
+# equilibria and linearisations, a 1 rpm/s startup ramp); `orbit` may stop early on a periodic
+# orbit, so that a bad argument it accepted shows as exit 0 and a written file, checked too.
 BUDGET_S = 30.0
 MISSING = "/proc/tpjb-missing/out"      # a missing folder that cannot be made
 READ_ONLY = "/proc/tpjb-out"            # no file can be created in /proc, not even by root
