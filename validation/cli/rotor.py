@@ -60,8 +60,10 @@ def parse_speeds(text: str, field: str = "--speed") -> np.ndarray:
     try:
         if ":" in body:
             a, b, s = (float(x) for x in body.split(":"))
-            if not (s > 0 and b >= a):
+            if not (s > 0 and b >= a and math.isfinite(b)):
                 raise ValueError
+            if (b - a) / s > 100_000:
+                raise InputError(field, text, "between 1 and 100000 speeds >= 0")
             vals = np.arange(a, b + 1e-9 * max(abs(b), 1.0) + s * 1e-9, s)
         else:
             vals = np.array([float(x) for x in body.split(",")])
@@ -193,7 +195,7 @@ def cmd_critical_map(args) -> int:
     if not 2 <= args.points <= 2000:
         raise InputError("--points", args.points, "2 <= points <= 2000")
     ratios = None
-    if args.ratios:
+    if args.ratios is not None:         # an empty --ratios is an error, not the default
         try:
             ratios = [float(r) for r in args.ratios.split(",")]
         except ValueError:
