@@ -4,10 +4,11 @@ comes out of a worker process bit for bit."""
 
 import dataclasses
 import math
+import os
 
 import numpy as np
 
-from tpjb.validation.sweep.engine import evaluate
+from tpjb.validation.sweep.engine import evaluate, local_pool, run_task
 from tpjb.validation.sweep.nonlinear_stage import startup_stage
 from tpjb.validation.sweep.run import sweep_case
 
@@ -51,6 +52,15 @@ def test_startup_record_of_a_short_ramp(tiny_space, monkeypatch):
         assert 0.0 <= run.unloaded_fraction[b] <= 1.0
     assert rec.peak_pivot_load == max(run.peak_pivot_load) and rec.jumps == 0
     assert math.isnan(run.stop_speed)
-    # the same record from a (spawned) worker process of the local pool
+    # the same record from a (spawned) worker process of the local pool, bit for bit. Compared with
+    # this process's record only when this process runs BLAS on one thread as the workers do
+    # (engine docstring: multi-threaded BLAS sums in another order, and the pivots' impacts make
+    # the binned pivot-load curves sensitive to it); otherwise with a second, separately started
+    # single-thread worker: the record does not depend on the process that computes it.
     ev = evaluate("startup", [alt], case, jobs=1, progress=False)
-    assert _without_seconds(ev.records[alt.id]) == _without_seconds(rec)
+    if os.environ.get("OPENBLAS_NUM_THREADS") == "1":
+        want = rec
+    else:
+        with local_pool(1) as pool:
+            want = pool.submit(run_task, "startup", alt, case).result()
+    assert _without_seconds(ev.records[alt.id]) == _without_seconds(want)

@@ -33,7 +33,8 @@ Judged checks:
   loss, least log decrement, peak responses and loads, each relative to its size). The two machines
   are built by different routes (design variables applied to the original bearings vs the Table-4
   case file) but hold equal inputs; the stop is not read by the linear model, so the same floating-
-  point operations run on both: tolerance 0.
+  point operations run on both (the direct screen runs in a single-thread worker process like the
+  sweep's records: a multi-threaded BLAS in this process would sum in another order): tolerance 0.
 
 Reported (not judged): the rank of the alternate design (linear ranking in quick, final ranking in
 full), its scores against the base design's, the number of designs that pass the screen, and the
@@ -213,6 +214,7 @@ def sweep_figures(result: StudyResult, directory) -> list:
        plot=sweep_figures)
 def run(quick: bool = False) -> StudyResult:
     from tpjb.reference import cases
+    from tpjb.validation.sweep.engine import local_pool
     from tpjb.validation.sweep.linear_stage import screen_machine
     from tpjb.validation.sweep.space import load_space
     from tpjb.validation.sweep.table import same_rows
@@ -227,7 +229,9 @@ def run(quick: bool = False) -> StudyResult:
     mismatch += abs(len(local.rows) - len(dask.rows))
     invalid = sum(1 for r in local.linear.values() if r.status == "invalid")
     expected = expected_invalid(space, local.base_bearings)
-    direct = screen_machine(cases.load("compressor_alternate").machine, space.screen)
+    with local_pool(1) as pool:                 # in a single-thread worker, as the records are
+        direct = pool.submit(screen_machine, cases.load("compressor_alternate").machine,
+                             space.screen).result()
     diff = route_difference(local.linear[alt], direct) if alt else math.inf
     row = local.row(alt) if alt else {}
     base = local.row("base")
