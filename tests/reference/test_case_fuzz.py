@@ -466,7 +466,7 @@ def test_unmutated_round_trip_loads_like_the_builtin(name, tmp_path):
         assert a.bearings == b.bearings and a.operating == b.operating
 
 
-# Each absurd input the issue names is an input error naming its key (not a computation); the
+# Each physically absurd input (1e7 cells, 500 pads, a 1e-12 in clearance, a 1 km journal) is an input error naming its key (not a computation); the
 # bearing file's text is edited at one key. (file, key path in the message, old text, new text)
 ABSURD = [
     ("table1_bearing", "bearing.example.cells", "value = 40,", "value = 10000000,"),
