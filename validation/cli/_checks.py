@@ -3,7 +3,7 @@
     check(args)  -> None, or an InputError naming the option, the value and what is allowed
 
 Output paths (--out, --json, --csv, --plot, --report): a file option must not name a folder and
-needs a writable folder to write into; a folder option (`startup --out`, `validate --report`)
+needs a writable folder to write into; a folder option (`startup --out`, `sweep --out`, `validate --report`)
 needs a writable folder. A missing folder is fine when it can be made (the commands make it, as
 `tpjb.nonlinear.results.write_atomic` does): its nearest existing ancestor must be a writable
 folder.
@@ -22,7 +22,7 @@ from tpjb.nonlinear.errors import InputError
 
 # option dest -> flag of string-valued output options
 FILE_OPTIONS = {"csv": "--csv", "json": "--json", "plot": "--plot", "out": "--out"}
-FOLDER_COMMANDS = {("startup", "out"), ("validate", "report")}
+FOLDER_COMMANDS = {("startup", "out"), ("validate", "report"), ("sweep", "out")}
 # option dest -> (flag, lowest, highest): bounds of integer options (None: unbounded)
 COUNTS = {"cells": ("--cells", 4, 4096), "revolutions": ("--revolutions", 1, 100000),
           "modes": ("--modes", 1, 200), "jobs": ("--jobs", 1, 256), "points": ("--points", 2, 2000)}

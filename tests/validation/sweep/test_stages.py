@@ -4,7 +4,6 @@ comes out of a worker process bit for bit."""
 
 import dataclasses
 import math
-import os
 
 import numpy as np
 
@@ -52,15 +51,12 @@ def test_startup_record_of_a_short_ramp(tiny_space, monkeypatch):
         assert 0.0 <= run.unloaded_fraction[b] <= 1.0
     assert rec.peak_pivot_load == max(run.peak_pivot_load) and rec.jumps == 0
     assert math.isnan(run.stop_speed)
-    # the same record from a (spawned) worker process of the local pool, bit for bit. Compared with
-    # this process's record only when this process runs BLAS on one thread as the workers do
-    # (engine docstring: multi-threaded BLAS sums in another order, and the pivots' impacts make
-    # the binned pivot-load curves sensitive to it); otherwise with a second, separately started
-    # single-thread worker: the record does not depend on the process that computes it.
+    # the same record from two separately started single-thread worker processes, bit for bit:
+    # the record does not depend on the process that computes it. (Not compared with this
+    # process's record: its BLAS may run several threads, which sum in another order -- engine
+    # docstring -- and the pivots' impacts make the binned pivot-load curves sensitive to that;
+    # setting OPENBLAS_NUM_THREADS later in a process does not change a BLAS already loaded.)
     ev = evaluate("startup", [alt], case, jobs=1, progress=False)
-    if os.environ.get("OPENBLAS_NUM_THREADS") == "1":
-        want = rec
-    else:
-        with local_pool(1) as pool:
-            want = pool.submit(run_task, "startup", alt, case).result()
+    with local_pool(1) as pool:
+        want = pool.submit(run_task, "startup", alt, case).result()
     assert _without_seconds(ev.records[alt.id]) == _without_seconds(want)
