@@ -53,8 +53,21 @@ class BearingCurve:
     jumps: tuple = ()
 
 
+class _RunOutcome:
+    """What a startup and a steady run share: `status` ("completed" or why it stopped) and
+    `bearings` (per-bearing results with a `name`)."""
+
+    @property
+    def completed(self) -> bool:
+        return self.status == "completed"
+
+    def bearing(self, name: str):
+        """The bearing's result by name, None when the run has none (no file)."""
+        return next((b for b in self.bearings if b.name == name), None)
+
+
 @dataclass(frozen=True)
-class StartupCurves:
+class StartupCurves(_RunOutcome):
     """One startup of the study: config (case), amount [kg m], window (start, end) [rad/s] of the
     ramp, analysed_from [rad/s] (start + skip), status ("completed" | "stopped" | "error"),
     reason, reached [rad/s] (speed of the last record; nan without a file), path, reused,
@@ -71,13 +84,6 @@ class StartupCurves:
     reused: bool = False
     wall_s: float = math.nan
     bearings: tuple = ()
-
-    @property
-    def completed(self) -> bool:
-        return self.status == "completed"
-
-    def bearing(self, name: str) -> BearingCurve | None:
-        return next((b for b in self.bearings if b.name == name), None)
 
 
 @dataclass(frozen=True)
@@ -103,7 +109,7 @@ class SteadyBearing:
 
 
 @dataclass(frozen=True)
-class SteadyOrbit:
+class SteadyOrbit(_RunOutcome):
     """The constant-speed run of a configuration: speed [rad/s], amount [kg m], revolutions
     planned and revolutions_done (complete ones), window_revolutions (the last ones analysed),
     status, reason, path, reused, wall_s, bearings (SteadyBearing each; empty without a file)."""
@@ -120,13 +126,6 @@ class SteadyOrbit:
     reused: bool = False
     wall_s: float = math.nan
     bearings: tuple = ()
-
-    @property
-    def completed(self) -> bool:
-        return self.status == "completed"
-
-    def bearing(self, name: str) -> SteadyBearing | None:
-        return next((b for b in self.bearings if b.name == name), None)
 
 
 @dataclass(frozen=True)
