@@ -4,7 +4,7 @@ extends chain merged) and arbitrary generated documents read back equal."""
 import math
 import tomllib
 
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from tpjb.reference import cases
@@ -40,7 +40,12 @@ _docs = st.recursive(st.dictionaries(_keys, _values, max_size=4),
                                                    max_size=3), max_leaves=8)
 
 
+# Found on CI: a key ending in a newline passed the bare-key test ("$" matches before a final
+# newline) and was written unquoted.
 @settings(max_examples=60, deadline=None)
 @given(_docs)
+@example({"0\n": [{}]})
+@example({"0\n": {}})
+@example({"0\n": []})
 def test_generated_documents_read_back_equal(doc):
     assert tomllib.loads(dumps(doc)) == doc
