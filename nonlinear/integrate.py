@@ -73,7 +73,12 @@ Packing
               [s], CTL_DT_OUT recording interval [s], CTL_T_ORIGIN [s] (output times are
               t_origin + k dt_out, k = counters[C_TOUT], an integer index so they do not drift),
               CTL_TINY [s] the coincidence tolerance of times (a time within tiny of an output
-              time or of t_end is on it)
+              time or of t_end is on it); CTL_H_REV (0: off) with the speed profile CTL_W0 [rad/s],
+              CTL_ALPHA [rad/s^2], CTL_W1 [rad/s] (Omega_0 + alpha t, held at Omega_1): the step
+              is also limited to CTL_H_REV revolutions at the speed of its start,
+              h <= CTL_H_REV 2 pi / |Omega(t)| (`_step_cap`): on a speed ramp a fixed cap set by
+              the top speed would spend several times the steps a revolution needs at the
+              bottom of the ramp
     scale     float64[n_y]: the characteristic magnitudes s_i of the error norm
     counters  float64[N_COUNTERS] (C_*): time, step to try, counts, failure location, the next
               output index and records filled; the loop's whole state between calls
@@ -98,6 +103,7 @@ from numba import njit
 from numba.extending import overload
 
 from tpjb.nonlinear.errors import InputError
+from tpjb.nonlinear.machine_system import speed_at
 from tpjb.nonlinear.step_stats import (  # noqa: F401  (index names, importable from here too)
     J_RMAX, J_XMAX, J_XMIN, J_YMAX, J_YMIN, MJ_FXMAX, MJ_FXMIN, MJ_FYMAX, MJ_FYMIN, MJ_RMAX,
     MJ_XMAX, MJ_XMIN, MJ_YMAX, MJ_YMIN, N_J, N_MJ, N_PAD_STATS, P_HMIN, P_IMPACTS, P_MAX, P_MIN,
@@ -114,9 +120,11 @@ RUN_MESSAGES = {RUN_DONE: "reached the end time", RUN_CONTACT: "film thickness <
 # counters (float64 array) entries
 C_T, C_H, C_STEPS, C_REJECT, C_FEV, C_JAC, C_NREC, C_FAIL_PAD, C_FAIL_HMIN, C_TOUT = range(10)
 N_COUNTERS = 10
-# control (float64 array) entries
-CTL_RTOL, CTL_H_MAX, CTL_H_MIN, CTL_DT_OUT, CTL_T_ORIGIN, CTL_TINY = range(6)
-CTL_SIZE = 6
+# control (float64 array) entries; CTL_W0, CTL_ALPHA, CTL_W1 in the order of the machine's speed
+# profile (machine_system.MP_OMEGA0, MP_ALPHA, MP_OMEGA1 = 0, 1, 2), read by `speed_at`
+CTL_RTOL, CTL_H_MAX, CTL_H_MIN, CTL_DT_OUT, CTL_T_ORIGIN, CTL_TINY, CTL_H_REV, CTL_W0, CTL_ALPHA, \
+    CTL_W1 = range(10)
+CTL_SIZE = 10
 # rows of the stage vectors vec (N_VEC, n_y)
 V_F0, V_F1, V_F2, V_K1, V_K2, V_K3, V_YN, V_YS, V_T = range(9)
 N_VEC = 9
@@ -265,6 +273,18 @@ def _ol_record(problem, i, t, y):
 # one Rosenbrock step: the helpers of the loop
 # ------------------------------------------------------------------------------------------------
 @njit(cache=True)
+def _step_cap(control, t):
+    """Largest step [s] from t: CTL_H_MAX, and with CTL_H_REV > 0 at most CTL_H_REV revolutions
+    at the speed of the step's start, CTL_H_REV 2 pi / |Omega(t)| (speed profile in control)."""
+    cap = control[CTL_H_MAX]
+    if control[CTL_H_REV] > 0.0:
+        w = abs(speed_at(t, control[CTL_W0:CTL_W1 + 1])[0])
+        if w > 0.0:
+            cap = min(cap, control[CTL_H_REV] * 2.0 * math.pi / w)
+    return cap
+
+
+@njit(cache=True)
 def _clip_step(t, hp, h_max, t_out, t_end, tiny):
     """The step to take from t [s]: the proposal hp limited to h_max, then cut to land exactly on
     the next output time t_out and on t_end (tiny [s]: the coincidence tolerance).
@@ -387,7 +407,6 @@ def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
     problem's hooks report it, y and counters[C_T] are the last accepted state.
     """
     rtol = control[CTL_RTOL]
-    h_max = control[CTL_H_MAX]
     h_min = control[CTL_H_MIN]
     dt_out = control[CTL_DT_OUT]
     t_origin = control[CTL_T_ORIGIN]
@@ -407,7 +426,7 @@ def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
         accepted = False
         while not accepted:
             # hp: the step error control proposes; h: the step taken (cut to outputs and t_end)
-            hp, h, clipped = _clip_step(t, hp, h_max, t_out, t_end, tiny)
+            hp, h, clipped = _clip_step(t, hp, _step_cap(control, t), t_out, t_end, tiny)
             if hp < h_min:
                 # a step driven to h_min by film contacts in its stages is a contact failure
                 code = RUN_CONTACT if contact else RUN_STEP_UNDERFLOW
@@ -474,7 +493,8 @@ class Tolerance:
     """Error control of `rosenbrock`.
 
     rtol: relative local-error target per step (of max(s_i, |y_i|)); h_max_fraction: largest step
-    as a fraction of the revolution period; h_min [s]: smallest step before the run is declared
+    as a fraction of the revolution period (on a speed ramp: of the revolution at the step's
+    start, `_step_cap`); h_min [s]: smallest step before the run is declared
     failed; h_first [s]: first trial step.
     """
 

@@ -261,7 +261,7 @@ class BearingIntegrator(Integrator):
     def _control(self, t_end: float) -> np.ndarray:
         tol = self.tolerance
         return np.array([tol.rtol, tol.h_max_fraction * self.T, tol.h_min, self.T / self.samples,
-                         self.t0, 1e-12 * self.T])
+                         self.t0, 1e-12 * self.T, 0.0, 0.0, 0.0, 0.0])
 
     def _metadata(self) -> dict:
         return {"samples_per_rev": self.samples, "revolution_period_s": self.T,
@@ -437,8 +437,17 @@ class MachineIntegrator(Integrator):
 
     def _control(self, t_end: float) -> np.ndarray:
         tol = self.tolerance
-        return np.array([tol.rtol, tol.h_max_fraction * self.T_top, tol.h_min, self.dt_out, 0.0,
-                         1e-13 * max(t_end, 1e-3)])
+        # the step cap follows the revolution of the moment (integrate._step_cap); CTL_H_MAX at the
+        # slowest speed of the run never binds below it
+        from tpjb.nonlinear.machine_system import MP_ALPHA, MP_OMEGA0, MP_OMEGA1
+
+        mp = self.system.mp
+        w_low = min(abs(mp[MP_OMEGA0]), abs(mp[MP_OMEGA1])) if mp[MP_ALPHA] != 0.0 \
+            else abs(mp[MP_OMEGA0])
+        h_cap = tol.h_max_fraction * 2 * math.pi / w_low if w_low > 0.0 else math.inf
+        return np.array([tol.rtol, h_cap, tol.h_min,
+                         self.dt_out, 0.0, 1e-13 * max(t_end, 1e-3), tol.h_max_fraction,
+                         mp[MP_OMEGA0], mp[MP_ALPHA], mp[MP_OMEGA1]])
 
     def _metadata(self) -> dict:
         s = self.system

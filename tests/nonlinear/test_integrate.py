@@ -231,3 +231,26 @@ def test_step_clipping_and_size_update():
     # rejected: h max(0.2, 0.8 err^-1/3); a NaN error norm quarters the step
     assert _retry_step(1e-3, 1000.0) == pytest.approx(0.2e-3)
     assert _retry_step(1e-3, math.nan) == 0.25e-3
+
+
+def test_step_cap_follows_the_revolution_of_the_moment_on_a_ramp():
+    """`_step_cap`: h <= min(CTL_H_MAX, CTL_H_REV 2 pi / |Omega(t)|), Omega(t) = Omega_0 + alpha t
+    held at Omega_1 (closed form); CTL_H_REV = 0 leaves the fixed cap alone. Equality to 1 ulp-level
+    round-off of the same formula (rel 1e-15)."""
+    from tpjb.nonlinear.integrate import (CTL_ALPHA, CTL_H_MAX, CTL_H_REV, CTL_SIZE, CTL_W0, CTL_W1,
+                                          _step_cap)
+
+    c = np.zeros(CTL_SIZE)
+    c[CTL_H_MAX], c[CTL_H_REV] = 1.0, 0.01
+    c[CTL_W0], c[CTL_ALPHA], c[CTL_W1] = 52.36, 31.42, 725.7        # 500 -> 6930 rpm at 300 rpm/s
+    for t in (0.0, 3.0, 21.0):
+        assert _step_cap(c, t) == pytest.approx(0.01 * 2 * math.pi / (52.36 + 31.42 * t), rel=1e-15)
+    # past the end of the ramp the speed is held: the cap of the top speed
+    assert _step_cap(c, 40.0) == pytest.approx(0.01 * 2 * math.pi / 725.7, rel=1e-15)
+    # a ramp's bottom revolution is 13.9x the top one's: 13.9x the top-speed cap there
+    assert _step_cap(c, 0.0) / _step_cap(c, 40.0) == pytest.approx(725.7 / 52.36, rel=1e-14)
+    # the fixed cap binds when smaller; off when CTL_H_REV = 0
+    c[CTL_H_MAX] = 1e-4
+    assert _step_cap(c, 0.0) == 1e-4
+    c[CTL_H_REV] = 0.0
+    assert _step_cap(c, 0.0) == 1e-4

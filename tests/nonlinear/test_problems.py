@@ -72,7 +72,7 @@ def _run(y0, t_end, dt_out, n_rec=1000, y_contact=math.inf, rtol=1e-5):
     counters[C_H] = 1e-6
     counters[C_TOUT] = 1.0
     counters[C_NREC] = 1            # record 0 (the start) is the caller's
-    control = np.array([rtol, 0.05, 1e-14, dt_out, 0.0, 1e-13])
+    control = np.array([rtol, 0.05, 1e-14, dt_out, 0.0, 1e-13, 0.0, 0.0, 0.0, 0.0])
     assert control.shape == (CTL_SIZE,)
     linalg = (np.zeros((1, 1)), np.zeros((1, 1)), np.zeros(1, dtype=np.int64), np.zeros((N_VEC, 1)))
     y = np.array([y0])
