@@ -28,7 +28,10 @@ Runs (`paper_compressor_runs`: result files, content keys, reuse, checkpoints, p
 * the study `compressor-linear-1987` (its metrics prefixed `linear_1987_`, its judged ones judged
   here as well), and its loads against speed for the figure.
 Post-processing: `paper_compressor_results`; the blind checks of the paper's statements and their
-exact rules: `paper_compressor_checks`.
+exact rules: `paper_compressor_checks`. A run stopped on a film contact gets the anatomy of its
+touching pad in the run table (`contact_anatomy`: film load, edge films, how much of the run the
+pad was pressureless, how far its tilt moved; kind "pressureless pad, leading-edge closure" or
+"loaded pad, film squeezed out"), and the counts by kind are metrics `stops_<kind>`.
 
 Output folder: `<output_dir>/paper-compressor/<full|quick>/` when the study is given an output
 folder (`tpjb validate paper-compressor --report DIR` gives DIR: the run files land next to the
@@ -76,6 +79,7 @@ from tpjb.reference.units import LBF, MIL, OZ_IN, RPM
 from tpjb.validation.plots.paper_compressor import paper_compressor_figures
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.studies.compressor import paper_compressor_checks as checks
+from tpjb.validation.studies.compressor.contact_anatomy import KINDS, contact_anatomy
 from tpjb.validation.studies.compressor.paper_compressor_results import (
     PaperCompressorResult, startup_curves, steady_orbit)
 from tpjb.validation.studies.compressor.paper_compressor_runs import (
@@ -308,12 +312,18 @@ def _study_result(result: PaperCompressorResult, outcomes, study_1987, settings)
         metrics[f"checks_{v.replace(' ', '_')}"] = float(verdicts.count(v))
     passed, msg = check(metrics, tolerances)
     stopped = [o.spec.label() for o in outcomes if o.status == "stopped"]
+    table = run_table(result, outcomes)
+    kinds = {k: n for k, n in contact_counts(table).items() if n}
+    for k, n in contact_counts(table).items():
+        metrics["stops_" + k.replace(",", "").replace(" ", "_").replace("-", "_")] = float(n)
     msg = (f"{msg}; paper statements: {verdicts.count('agrees')} agree, "
            f"{verdicts.count('disagrees')} disagree, {verdicts.count('not evaluable')} not "
            f"evaluable; {len(stopped)} of {len(outcomes)} runs stopped"
-           + (f" ({', '.join(stopped)})" if stopped else "") + (f"; {'; '.join(notes)}" if notes
-                                                                else ""))
-    res = StudyResult(NAME, passed, metrics, tolerances, table=run_table(result, outcomes),
+           + (f" ({', '.join(stopped)})" if stopped else "")
+           + (f"; film contacts: {', '.join(f'{n} {k}' for k, n in kinds.items())}" if kinds
+              else "")
+           + (f"; {'; '.join(notes)}" if notes else ""))
+    res = StudyResult(NAME, passed, metrics, tolerances, table=table,
                       message=msg, data=result, checks=list(result.checks),
                       cases=sorted(set(result.roles.values())))
     return res
@@ -329,6 +339,28 @@ def _shortfall(s, rate: float) -> float:
 
 def _side(name: str) -> str:
     return name.split("_")[0]
+
+
+def _contact_columns(run) -> dict:
+    """What the touching pad of a run stopped on a film contact was doing
+    (`contact_anatomy`); {} for a run that did not stop on one."""
+    if run.completed or not run.path or "film contact" not in (run.reason or ""):
+        return {}
+    a = contact_anatomy(run.path, _case(run.config).machine, run.reason)
+    if a is None:
+        return {}
+    return {"contact": a.kind, "contact_pad": f"{a.bearing} {a.pad}",
+            "contact_film_load_lbf": a.film_load / LBF,
+            "contact_leading_film_mil": a.leading_film / MIL,
+            "contact_trailing_film_mil": a.trailing_film / MIL,
+            "contact_journal_toward_pad_clearance_pct": 100 * a.journal_offset / a.clearance,
+            "contact_pad_pressureless_pct": 100 * a.pressureless_fraction,
+            "contact_pad_tilt_range_urad": 1e6 * a.tilt_range}
+
+
+def contact_counts(rows: list[dict]) -> dict:
+    """{kind: number of runs of the run table that stopped on that kind of film contact}."""
+    return {k: sum(1 for r in rows if r.get("contact") == k) for k in KINDS}
 
 
 def run_table(result: PaperCompressorResult, outcomes) -> list[dict]:
@@ -355,6 +387,7 @@ def run_table(result: PaperCompressorResult, outcomes) -> list[dict]:
                         f"{k}_first_jump_rpm": b.jumps[0][0] / RPM if b.jumps else math.nan,
                         f"{k}_first_jump_drop_mil": (b.jumps[0][1] - b.jumps[0][2]) / MIL
                         if b.jumps else math.nan})
+        row.update(_contact_columns(s))
         row.update({"wall_s": s.wall_s, "reused": s.reused, "file": s.path})
         rows.append(row)
     for s in result.steady:
@@ -370,6 +403,7 @@ def run_table(result: PaperCompressorResult, outcomes) -> list[dict]:
                         f"{k}_pads_unloaded": int(np.sum(b.unloaded_fraction > 0)),
                         f"{k}_peak_pivot_lbf": float(np.max(b.peak_pivot_load)) / LBF,
                         f"{k}_min_pivot_lbf": float(np.min(b.min_pivot_load)) / LBF})
+        row.update(_contact_columns(s))
         row.update({"wall_s": s.wall_s, "reused": s.reused, "file": s.path})
         rows.append(row)
     return rows
@@ -386,5 +420,5 @@ def run(quick: bool = False, output_dir=None, jobs: int | None = None) -> StudyR
 
 
 __all__ = ["run", "paper_compressor", "Settings", "FULL", "QUICK", "ROLE_CASES", "RAMP_RATE",
-           "output_folder", "linear_error", "run_table", "window_of", "startup_specs",
+           "output_folder", "linear_error", "run_table", "contact_counts", "window_of", "startup_specs",
            "steady_spec"]
