@@ -192,6 +192,14 @@ def _cmd_simulate(args) -> int:
     return 0
 
 
+def startup_file(out: str, case: str, amount: float) -> str:
+    """Run file of one startup in folder `out`: startup_<case stem>_<amount in oz in>ozin.npz. The
+    stem, not the case as given: a case given as a path (or the --model variant, a temporary
+    file) must not put its folders into the file name."""
+    return os.path.join(out, f"startup_{os.path.splitext(os.path.basename(case))[0]}_"
+                             f"{amount / OZ_IN:g}ozin.npz")
+
+
 def _startup_one(job: tuple) -> tuple[str, str, float, float]:
     """Worker (own process): one unbalance level; returns (path written, error text or '', wall
     time [s], last speed reached [rad/s], NaN when the run stopped before its first record)."""
@@ -264,7 +272,7 @@ def _cmd_startup(args) -> int:
     os.makedirs(args.out, exist_ok=True)
     labels = [f"{a / OZ_IN:g} oz in" for a in amounts]
     jobs = [(args.case, a, station, start, end, rate, args.cells,
-             os.path.join(args.out, f"startup_{args.case}_{a / OZ_IN:g}ozin.npz"), settle,
+             startup_file(args.out, args.case, a), settle,
              args.resume, p_cav)
             for a in amounts]
     n_jobs = max(1, min(args.jobs or (os.cpu_count() or 1), len(jobs)))

@@ -39,3 +39,18 @@ def test_bad_model_options_exit_2_with_one_line(spec, words, capsys):
     assert main(["coefficients", "table1_bearing", "--speed", "3600:3600:1", "--model", spec]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and words in err[0]
+
+
+def test_startup_run_file_is_named_by_the_case_stem_in_the_output_folder(tmp_path):
+    """A case given as a path -- as every --model variant is (a temporary TOML file) -- names its
+    run file by its stem, directly in the output folder (not in folders named after its path)."""
+    from tpjb.reference.units import OZ_IN
+    from tpjb.validation.cli import _model_option
+    from tpjb.validation.cli.transient import startup_file
+
+    variant = _model_option.variant("compressor_original", {"cavitation": "none"})
+    out = str(tmp_path)
+    path = startup_file(out, variant, 20 * OZ_IN)
+    assert path == str(tmp_path / "startup_compressor_original+cavitation=none_20ozin.npz")
+    assert startup_file(out, "compressor_original", 5 * OZ_IN) == \
+        str(tmp_path / "startup_compressor_original_5ozin.npz")
