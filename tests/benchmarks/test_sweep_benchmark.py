@@ -9,8 +9,8 @@ preload) and the base design with the space's own screen (5 stability speeds, 14
 startups, 4 designs that run through (4 pads, 6 mil, long pads, no preload, tapers; arc 68 / 80 deg
 x clearance 5 / 6 mil), each a 2000 -> 2600 rpm ramp at 300 rpm/s (2 s of the 21.4 s full startup)
 with 20 oz in and the case's 40 cells. Workers are started and warmed up (models imported,
-compiled film loaded) before the timing, so the figures are steady-state throughput; on a shared
-machine they also measure what the other jobs leave.
+compiled film loaded, the stage run once on each worker) before the timing, so the figures are
+steady-state throughput; on a shared machine they also measure what the other jobs leave.
 """
 
 import dataclasses
@@ -29,14 +29,22 @@ STARTUP_LEVELS = {"pad_count": [1], "pad_arc": [0, 1], "clearance": [1, 2], "len
                   "preload": [1], "taper": [1]}
 
 
-def _warm(pool, jobs):
-    for f in [pool.submit(warm_up) for _ in range(jobs)]:
-        f.result()
+def _warm(pool, jobs, stage, designs, case):
+    """Every worker started and warm: `warm_up` until `jobs` distinct worker processes have
+    answered (a worker that starts late would otherwise pay its imports inside the timing), then
+    the stage itself once per worker (its own imports and compiled kernels)."""
+    pids = set()
+    for _ in range(20 * jobs):
+        pids.update(f.result() for f in [pool.submit(warm_up) for _ in range(jobs)])
+        if len(pids) >= jobs:
+            break
+    assert len(pids) == jobs, pids
+    evaluate(stage, designs[:jobs], case, executor=pool, progress=False)
 
 
 def _throughput(stage, designs, case, jobs):
     with local_pool(jobs) as pool:
-        _warm(pool, jobs)
+        _warm(pool, jobs, stage, designs, case)
         t0 = time.perf_counter()
         ev = evaluate(stage, designs, case, executor=pool, progress=False)
         dt = time.perf_counter() - t0
