@@ -5,8 +5,11 @@
   study's own run path (static equilibrium, ramp with checkpoints, result file). Target <= 150 s
   wall: the full study's 15 minutes on 2 cores are 30 core-minutes, of which the 3 steady runs,
   the linear responses and the 1987 study take about 2; 28 / 12 startups = 2.3 minutes each;
-* the quick study (the main job's version) end to end in 2 processes. Target <= 120 s wall.
-Both are measured on a machine whose two cores are shared; the targets assume they are not.
+* the quick study (the main job's version) end to end in 2 processes. Target <= 120 s wall;
+* the full study end to end in 2 processes (12 startups, 3 steady runs, the linear lines and the
+  1987 study, from an empty run folder). Target <= 900 s wall (measured 533 s for the study, 907
+  CPU-s, on this 2-core machine with the other jobs stopped).
+All are measured on a machine whose two cores are shared; the targets assume they are not.
 """
 
 import math
@@ -39,3 +42,13 @@ def test_paper_compressor_quick(benchmark, tmp_path):
     benchmark.extra_info["checks"] = {c.name: c.verdict for c in r.checks}
     assert math.isfinite(r.seconds)
     assert benchmark.stats.stats.max <= 120.0
+
+
+def test_paper_compressor_full(benchmark, tmp_path):
+    from tpjb.validation.registry import run_study
+
+    r = benchmark.pedantic(lambda: run_study("paper-compressor", quick=False, output_dir=tmp_path,
+                                             jobs=2), rounds=1, iterations=1)
+    assert r.status != "error", r.message
+    benchmark.extra_info["checks"] = {c.name: c.verdict for c in r.checks}
+    assert benchmark.stats.stats.max <= 900.0
