@@ -27,6 +27,11 @@ A `TransientResult` carries (SI throughout; `UNITS` names every array's unit):
 
 `save(path)` writes one self-describing ``.npz`` (arrays plus the metadata as a JSON string)
 atomically (temporary file in the same folder, then `os.replace`); `load(path)` reads it back.
+The file is a function of the content alone: the same result gives the same bytes (zip members
+stored uncompressed in name order with a fixed date, `write_npz`), and nothing measured by a
+clock is in it. Wall times are not results: a result's `timing` (e.g. {"wall_s": ...}) is
+written next to the file as ``<run>.timing.json`` (`timing_path`), a sidecar that is not
+checksummed, is expected to differ between identical runs, and is never read as a result.
 `orbit_summary(result, revolutions)` condenses the last revolutions into the quantities of the
 Table-1 study (orbit size both ways, per-pad unloaded fraction, impacts per revolution, peak
 pivot load, rattle spike, minimum film).
@@ -35,6 +40,7 @@ pivot load, rattle spike, minimum film).
 from __future__ import annotations
 
 import functools
+import glob
 import hashlib
 import json
 import math
@@ -138,7 +144,8 @@ class RunResult:
 
     @property
     def solver(self) -> dict:
-        """Solver counters: steps, rejected, rhs_evaluations, jacobians, wall_s, t_end_s."""
+        """Solver counters: steps, rejected, rhs_evaluations, jacobians, t_end_s (deterministic:
+        the wall time is in `timing`, not here)."""
         return dict(self.metadata.get("solver", {}))
 
     def to_dict(self) -> dict:
@@ -166,6 +173,7 @@ class TransientResult(RunResult):
     rev_pads: np.ndarray
     state_names: list = field(default_factory=list)
     metadata: dict = field(default_factory=dict)
+    timing: dict = field(default_factory=dict, compare=False)
 
     @property
     def n_pads(self) -> int:
@@ -189,7 +197,8 @@ class TransientResult(RunResult):
         """Write one .npz (arrays + JSON metadata) atomically; returns the path written."""
         meta = dict(self.metadata)
         meta["state_names"] = list(self.state_names)
-        return save_arrays(path, {k: getattr(self, k) for k in ARRAYS}, meta, UNITS)
+        return save_arrays(path, {k: getattr(self, k) for k in ARRAYS}, meta, UNITS,
+                           timing=self.timing)
 
     @classmethod
     def load(cls, path) -> "TransientResult":
@@ -198,9 +207,12 @@ class TransientResult(RunResult):
         return cls(**arrays, state_names=list(meta.get("state_names", [])), metadata=meta)
 
 
-def save_arrays(path, arrays: dict, metadata: dict, units: dict) -> str:
+def save_arrays(path, arrays: dict, metadata: dict, units: dict, timing: dict | None = None) -> str:
     """Atomic .npz writer shared by the result types: arrays plus metadata (with format, software
-    version and units) as one JSON string; temporary file in the target folder, then os.replace."""
+    version and units) as one JSON string, and the content checksum; temporary file in the target
+    folder, then os.replace (`write_atomic`); bytes set by the content alone (`write_npz`).
+    `timing` (wall-clock measurements, JSON types), when not empty, goes to the sidecar
+    `timing_path(path)` after the result is in place; it is not part of the result."""
     path = os.fspath(path)
     if not path.endswith(".npz"):
         path += ".npz"
@@ -213,20 +225,114 @@ def save_arrays(path, arrays: dict, metadata: dict, units: dict) -> str:
     text = json.dumps(meta)
     arrays = {k: np.asarray(v) for k, v in arrays.items()}
     checksum = np.array(content_checksum(arrays, text))
-    write_atomic(path, lambda fh: np.savez(fh, metadata=np.array(text), checksum=checksum,
-                                           **arrays))
+    members = {"metadata": np.array(text), "checksum": checksum, **arrays}
+    write_atomic(path, lambda fh: write_npz(fh, members))
+    if timing:
+        write_timing(path, timing)
     return path
+
+
+# permission bits of a written file: what open() would give (0o666 less the umask); mkstemp's
+# own 0o600 would make every result private to its writer
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+FILE_MODE = 0o666 & ~_UMASK
+
+# a fixed zip member date (the earliest a zip file can hold): numpy's savez stamps the current
+# time into every member, so that two writes of the same arrays differed in those bytes
+ZIP_DATE = (1980, 1, 1, 0, 0, 0)
+
+
+def write_npz(fh, arrays: dict) -> None:
+    """Write `arrays` (name -> array, no object dtype) as an uncompressed .npz into the binary file
+    handle fh, readable by np.load: one ``<name>.npy`` member per array (numpy's .npy format), in
+    the order given, each with the fixed date ZIP_DATE and fixed attributes, so that the bytes are
+    a function of the arrays alone (np.savez would stamp the time of writing)."""
+    with zipfile.ZipFile(fh, "w", compression=zipfile.ZIP_STORED, allowZip64=True) as zf:
+        for name, a in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=ZIP_DATE)
+            info.compress_type = zipfile.ZIP_STORED
+            info.create_system = 3                  # unix, whatever the writing platform
+            info.external_attr = 0o644 << 16
+            with zf.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.asanyarray(a), allow_pickle=False)
+
+
+def timing_path(path) -> str:
+    """The timing sidecar of result file `path`: ``run.npz`` -> ``run.timing.json``."""
+    path = os.fspath(path)
+    return (path[:-4] if path.endswith(".npz") else path) + ".timing.json"
+
+
+def write_timing(path, timing: dict) -> str:
+    """Write the sidecar `timing_path(path)` (atomically): the wall-clock measurements of the run
+    that wrote result file `path`, marked as not being a result."""
+    doc = {"note": "wall-clock times of the run that wrote this result file; not a result (not "
+                   "in its checksum, different between identical runs)",
+           "result_file": os.path.basename(os.fspath(path)), **timing}
+    return write_atomic(timing_path(path), json.dumps(doc, indent=1) + "\n")
+
+
+def read_timing(path) -> dict:
+    """The timing sidecar of result file `path` as a dict; {} when there is none or it cannot be
+    read (it is informational: nothing depends on it)."""
+    try:
+        with open(timing_path(path), encoding="utf-8") as fh:
+            doc = json.load(fh)
+    except (OSError, ValueError):
+        return {}
+    return doc if isinstance(doc, dict) else {}
+
+
+def _temp_prefix(path: str) -> str:
+    """Prefix of `write_atomic`'s temporary files for target `path` (hidden, in its folder)."""
+    return f".{os.path.basename(path)}.tmp-"
+
+
+def _remove_stale_temps(path: str) -> None:
+    """Remove temporary files that an earlier `write_atomic` of the same target left behind when
+    its process was killed mid-write: names ``.<target>.tmp-<pid>-*``, whose writer process
+    <pid> no longer exists (a live writer's file is left alone)."""
+    folder = os.path.dirname(os.path.abspath(path))
+    prefix = _temp_prefix(path)
+    for tmp in glob.glob(os.path.join(glob.escape(folder), glob.escape(prefix) + "*")):
+        pid = os.path.basename(tmp)[len(prefix):].split("-", 1)[0]
+        if not pid.isdigit() or int(pid) == os.getpid() or _alive(int(pid)):
+            continue
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+
+
+def _alive(pid: int) -> bool:
+    """True when a process `pid` exists on this machine."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:             # exists, owned by someone else
+        return True
+    return True
 
 
 def write_atomic(path, data) -> str:
     """Write `path` atomically: a temporary file in the target folder, flushed and fsynced, then
     os.replace, so readers see the old file or the whole new one, never part of it. `data` is text,
-    bytes, or a callable that writes into the binary file handle it is given."""
+    bytes, or a callable that writes into the binary file handle it is given.
+
+    The temporary file is ``.<name>.tmp-<pid>-<random>`` (hidden; never a result name); on any
+    error it is removed and the error re-raised; an OSError (a full disk, ENOSPC; a read-only
+    folder, EACCES / EROFS) is raised again naming `path` as its filename. One left by a process killed mid-write (no
+    Python error handling runs on SIGKILL) is removed by the next write of the same target."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{os.path.basename(path)}.", suffix=".tmp", dir=folder)
+    tmp = None
     try:
+        os.makedirs(folder, exist_ok=True)
+        _remove_stale_temps(path)
+        fd, tmp = tempfile.mkstemp(prefix=f"{_temp_prefix(path)}{os.getpid()}-", dir=folder)
+        os.chmod(tmp, FILE_MODE)
         with os.fdopen(fd, "wb") as fh:
             if callable(data):
                 data(fh)
@@ -235,10 +341,16 @@ def write_atomic(path, data) -> str:
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
+        tmp = None
+    except OSError as exc:
+        if exc.filename == path or exc.errno is None:
+            raise
+        # name the target, not the temporary file (ENOSPC from a write names no file at all);
+        # OSError(errno, ...) is the errno's subclass (PermissionError, ...)
+        raise OSError(exc.errno, exc.strerror or str(exc), path) from exc
+    finally:
+        if tmp is not None and os.path.exists(tmp):
             os.unlink(tmp)
-        raise
     return path
 
 
@@ -385,6 +497,7 @@ class MachineResult(RunResult):
     rev_journal: np.ndarray
     rev_pads: np.ndarray
     metadata: dict = field(default_factory=dict)
+    timing: dict = field(default_factory=dict, compare=False)
 
     @property
     def bearings(self) -> list:
@@ -398,7 +511,7 @@ class MachineResult(RunResult):
 
     def save(self, path) -> str:
         return save_arrays(path, {k: getattr(self, k) for k in MACHINE_ARRAYS}, self.metadata,
-                           MACHINE_UNITS)
+                           MACHINE_UNITS, timing=self.timing)
 
     @classmethod
     def load(cls, path) -> "MachineResult":

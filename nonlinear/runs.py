@@ -25,8 +25,9 @@ is a terminal; a callable progress(total=, unit=, desc=) supplies the caller's o
 
 Drivers (scipy's OdeSolver pattern): `Integrator` keeps what every run has, the loop state
 (`counters`, `integrate.C_*`), the linear-algebra work arrays, the status ("running" until a
-stop: "stopped"), wall time, the result's common metadata, the failure message and checkpoint /
-restore; `BearingIntegrator` and `MachineIntegrator` supply only their problem
+stop: "stopped"), wall time (in the result's `timing`, never in its metadata: the result files
+are functions of the inputs alone), the result's common metadata, the failure message and
+checkpoint / restore; `BearingIntegrator` and `MachineIntegrator` supply only their problem
 (`tpjb.nonlinear.problems`), its control values, result type and failure location.
 """
 
@@ -47,7 +48,7 @@ from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_H, C_JAC
 from tpjb.nonlinear.problems import CONTACT_BEARING_STRIDE, bearing_problem, machine_problem
 from tpjb.nonlinear.results import (STATUS_FINISHED, STATUS_RUNNING, STATUS_STOPPED,
                                     MachineResult, TransientResult, normalize_status, periodicity,
-                                    software_version)
+                                    read_timing, software_version)
 from tpjb.nonlinear.step_stats import (EPISODE_LOADED, BearingRecords, MachineRecords,
                                        bearing_stats, machine_stats, records)
 from tpjb.nonlinear.system import FORCE_FX, FORCE_FY
@@ -69,7 +70,7 @@ class Integrator:
        values (`_control(t_end)`) and may limit t_end (`_end(t_end)`).
     3. `result(status, message, extra)` assembles the common metadata (kind, version, input,
        tolerance, method, status, message, solver counters) around the subclass's
-       (`_metadata()`, `_result(meta, recs)`); `failure(code)` the SimulationError from the
+       (`_metadata()`, `_result(meta, recs)`), and sets its `timing` (wall time, not a result); `failure(code)` the SimulationError from the
        subclass's `_reason(code)`; `resume_state()` / `restore(path)` checkpoints.
     """
 
@@ -93,6 +94,7 @@ class Integrator:
                        np.zeros((N_VEC, ny)))
         self.scale = state_scales(system)
         self.wall = 0.0
+        self.resumed_at = None      # t [s] of the checkpoint this run continued from
         self.status = STATUS_RUNNING
         self.message = ""
 
@@ -114,11 +116,20 @@ class Integrator:
 
     def solver_stats(self) -> dict:
         """Counters of the run so far (plain types): steps, rejected, rhs_evaluations, jacobians,
-        wall_s, t_end_s."""
+        t_end_s. All deterministic (the wall time is in `timing()`)."""
         c = self.counters
         return {"steps": int(c[C_STEPS]), "rejected": int(c[C_REJECT]),
                 "rhs_evaluations": int(c[C_FEV]), "jacobians": int(c[C_JAC]),
-                "wall_s": self.wall, "t_end_s": float(c[C_T])}
+                "t_end_s": float(c[C_T])}
+
+    def timing(self) -> dict:
+        """Wall-clock measurements (not results): wall_s [s] spent integrating (over the run and
+        the runs it was resumed from, as far as their timing sidecars tell), and resumed_at_s,
+        the simulated time [s] this process continued from (absent when it started at t0)."""
+        out = {"wall_s": self.wall}
+        if self.resumed_at is not None:
+            out["resumed_at_s"] = self.resumed_at
+        return out
 
     # ---- stepping -------------------------------------------------------------------------------
     def _end(self, t_end: float) -> float:
@@ -158,7 +169,9 @@ class Integrator:
             meta.update(extra)
         nrec = int(self.counters[C_NREC])
         recs = {f: getattr(self.records, f)[:nrec].copy() for f in self.records._fields}
-        return self._result(meta, recs)
+        res = self._result(meta, recs)
+        res.timing = self.timing()
+        return res
 
     def _reason(self, code: int) -> str:
         raise NotImplementedError
@@ -184,7 +197,7 @@ class Integrator:
         pads = self.stats.pads
         return {"counters": self.counters.tolist(), "in_episode": pads.episode.tolist(),
                 "episode_max": pads.episode_max.tolist(), **self._run_identity(),
-                **self._stats_tail(), "wall_s": self.wall, "n_y": int(self.y.size)}
+                **self._stats_tail(), "n_y": int(self.y.size)}
 
     def _restore_stats(self, ck, state: dict) -> None:
         raise NotImplementedError
@@ -211,7 +224,8 @@ class Integrator:
         self.counters[:] = st["counters"]
         self.stats.pads.episode[:] = st["in_episode"]
         self.stats.pads.episode_max[:] = st["episode_max"]
-        self.wall = float(st["wall_s"])
+        self.wall = float(read_timing(path).get("wall_s", 0.0))
+        self.resumed_at = self.t
         self.y = ck.state[-1].copy()
         self.system.rhs(self.t, self.y)
 
@@ -501,13 +515,21 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
     (step size, counters, contact-episode flags) in its metadata, is written atomically to
     `checkpoint` when given, so an interrupted run keeps what it computed; with `resume=True` and an
     existing checkpoint of the same system and run, the run continues from it (y0 is then ignored)
-    and gives the same result as an uninterrupted run. Returns a MachineResult; SimulationError
-    (with .partial) on film contact or NaN, naming bearing, pad and time.
+    and gives the same result, bit for bit, as an uninterrupted run: the checkpoint holds the
+    loop's whole state between steps (time, step to try, output index, counters, statistics,
+    episode flags; the state is the last record, on the chunk's end), and the wall time is kept
+    out of the result (its `timing`). With a checkpoint, the returned result carries the resume
+    state too, so that the same path may serve as checkpoint and result file: resuming a finished
+    run returns the same result at once. A checkpoint left by a run that stopped (film contact,
+    NaN: a partial result, no resume state) is not continued: the run starts again from y0 (the
+    stop follows from the same inputs). Returns a MachineResult; SimulationError (with .partial)
+    on film contact or NaN, naming bearing, pad and time.
     """
     from tpjb.nonlinear.machine_system import speed_at
 
     integ = MachineIntegrator(system, y0, t_end, tolerance, dt_out)
-    if resume and checkpoint and os.path.isfile(checkpoint):
+    if (resume and checkpoint and os.path.isfile(checkpoint)
+            and MachineResult.load(checkpoint).status != STATUS_STOPPED):
         integ.restore(checkpoint)
     n_out = int(round(t_end / integ.dt_out))
     ends = [min(t_end, round(n_out * (i + 1) / chunks) * integ.dt_out) for i in range(chunks)]
@@ -537,4 +559,5 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
             bar.close()
     msg = f"reached t = {integ.t:.6g} s"
     integ.status, integ.message = STATUS_FINISHED, msg
-    return integ.result(STATUS_FINISHED, msg)
+    return integ.result(STATUS_FINISHED, msg,
+                        {"resume": integ.resume_state()} if checkpoint else None)

@@ -18,8 +18,9 @@ Every command that takes a case also takes `--model KEY=VALUE,...` (`_model_opti
 paper-literal model options, as a variant case file). Bad input is an `InputError`: `main` prints
 it on one line and returns 2; so do a bad option (argparse's usage error, on one line) and a
 computation that stops for a physical reason the command does not handle itself (`SimulationError`:
-no equilibrium, film contact). Output paths and counts are checked (`_checks`) before a command
-starts.
+no equilibrium, film contact), and a file that cannot be written or read (an OSError: a full
+disk, a folder that became read-only; the line names the path and the system's reason). Output
+paths and counts are checked (`_checks`) before a command starts.
 """
 
 from __future__ import annotations
@@ -69,6 +70,12 @@ def main(argv: list[str] | None = None) -> int:
         return args.func(args)
     except (InputError, SimulationError) as exc:
         print(f"tpjb {args.command}: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 2
+    except OSError as exc:
+        where = f": {exc.filename}" if exc.filename else ""
+        reason = exc.strerror or str(exc) or type(exc).__name__
+        print(f"tpjb {args.command}: cannot write or read a file ({reason}){where}",
+              file=sys.stderr)
         return 2
 
 

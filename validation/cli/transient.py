@@ -15,6 +15,17 @@
         whose run stops (film contact, e.g. after a whirl instability) is reported with the speed
         where it stopped, and its response up to there is plotted (exit code 1).
 
+Result files. `startup` writes DIR/startup_<case>_<amount>ozin.npz per level; it is also the
+level's checkpoint while the run goes (after every twentieth of the ramp), so `--resume` after
+a killed command continues every level from its file (a finished level is returned as it is, a
+stopped one runs again) and writes the same bytes as an uninterrupted command. Every level runs
+in a single-threaded worker process (`_workers`), also with --jobs 1, so the files do not depend
+on --jobs. The bytes of every result file (`startup`, `orbit --out`, `simulate --out`) are a
+function of the inputs and the software: no wall time is in them (wall times go to the sidecar
+`<run>.timing.json`, which is not a result). A file that cannot be written (full disk,
+read-only folder) ends the command with one line naming the path and exit status 2; nothing
+partial is left under a result's name.
+
 Progress goes to stderr through `tpjb.validation.progress`: a bar on a terminal; in a log, plain
 lines (one per finished run of `startup`, one at the end of an `orbit` / `simulate` run).
 """
@@ -193,8 +204,9 @@ def _cmd_simulate(args) -> int:
 
 
 def _startup_one(job: tuple) -> tuple[str, str, float, float]:
-    """Worker (own process): one unbalance level; returns (path written, error text or '', wall
-    time [s], last speed reached [rad/s], NaN when the run stopped before its first record)."""
+    """Worker (own process, `_workers.pool`): one unbalance level; returns (path written, error
+    text or '', wall time [s] of this process, last speed reached [rad/s], NaN when the run
+    stopped before its first record)."""
     case, amount, station, start, end, rate, cells, path, settle, resume, p_cav = job
     from tpjb.nonlinear.errors import SimulationError
     from tpjb.validation.pipeline.machine_runs import startup_run
@@ -241,7 +253,7 @@ def _cavitation_pressure(args) -> float | None:
 
 
 def _cmd_startup(args) -> int:
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures import as_completed
 
     from tpjb.nonlinear.errors import InputError
     from tpjb.nonlinear.results import MachineResult, speed_response
@@ -277,18 +289,24 @@ def _cmd_startup(args) -> int:
             bar.write(_run_line(labels[i], start, end, outcome))
             bar.update(1)
 
-        if n_jobs == 1:
-            for i, j in enumerate(jobs):
-                finished(i, _startup_one(j))
-        else:
-            with ProcessPoolExecutor(max_workers=n_jobs) as pool:
-                futures = {pool.submit(_startup_one, j): i for i, j in enumerate(jobs)}
+        from concurrent.futures.process import BrokenProcessPool
+
+        from tpjb.validation.cli._workers import pool
+
+        try:
+            with pool(n_jobs) as executor:
+                futures = {executor.submit(_startup_one, j): i for i, j in enumerate(jobs)}
                 for f in as_completed(futures):
                     finished(futures[f], f.result())
+        except BrokenProcessPool:
+            print(f"tpjb startup: a worker process ended abruptly (killed, or out of memory); "
+                  f"the result files in {args.out} keep the last checkpoint of every run: the "
+                  f"same command with --resume continues them", file=sys.stderr)
+            return 1
     curves = {}
     amount_of = {}
     failed = 0
-    for label, amount, (path, err, _, _) in zip(labels, amounts, outcomes):
+    for label, amount, (path, err, seconds, _) in zip(labels, amounts, outcomes):
         if err:
             failed += 1
             print(f"{label}: STOPPED: {err} (partial results in {path})", file=sys.stderr)
@@ -309,7 +327,7 @@ def _cmd_startup(args) -> int:
                   f"half pk-pk {100 * s['peak_half_pp'] / C:5.1f} % of C_b, dynamic load "
                   f"{s['peak_dynamic_load'] / LBF:6.0f} lbf, pivot unloaded over "
                   f"{100 * s['unloaded_speed_fraction']:.1f} % of the speed range, "
-                  f"{len(s['jumps'])} jumps; wall {r.metadata['solver']['wall_s']:.0f} s")
+                  f"{len(s['jumps'])} jumps; wall {seconds:.0f} s")
     if args.plot and curves:
         from tpjb.validation.plots.transient import startup_figure, startup_summary_figure
 

@@ -415,7 +415,7 @@ def measure(result, system: BearingSystem, target: float, samples: int) -> Whirl
         extrapolations=int(result.metadata.get("extrapolations", 0)), max_radius=summ["max_radius"],
         unloaded_fraction=tuple(summ["unloaded_fraction"]),
         peak_pivot_load=tuple(summ["peak_pivot_load"]), min_film=min(summ["min_film"]),
-        wall_s=float(result.metadata["solver"]["wall_s"]))
+        wall_s=float(result.timing.get("wall_s", math.nan)))
 
 
 def verdict(orbit, values) -> str:

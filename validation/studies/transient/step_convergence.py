@@ -73,7 +73,7 @@ def compare(rotating_lbf: float, revolutions: int, tol: Tolerance = Tolerance())
         "mean_step_s": step_a, "mean_step_halved_s": step_b,
         "max_radius": a["max_radius"], "half_pp": a["half_pp"], "peak_pivot_N": pa,
         "steps_per_rev": ra.metadata["solver"]["steps"] / revolutions,
-        "wall_s": ra.metadata["solver"]["wall_s"] + rb.metadata["solver"]["wall_s"],
+        "wall_s": ra.timing.get("wall_s", np.nan) + rb.timing.get("wall_s", np.nan),
     }
 
 

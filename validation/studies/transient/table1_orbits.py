@@ -93,7 +93,7 @@ def run(quick: bool = False) -> StudyResult:
                 "min_pivot_lbf": s["min_pivot_load"][k] / LBF,
                 "min_film_mil": s["min_film"][k] / MIL,
                 "revolutions_run": r.metadata["revolutions"],
-                "wall_s": r.metadata["solver"]["wall_s"]})
+                "wall_s": r.timing.get("wall_s", np.nan)})
     sizes = np.array(sizes)
     metrics["monotonic_error"] = float(np.sum(np.diff(sizes, axis=0) <= 0))
     tolerances["monotonic_error"] = 0.0
