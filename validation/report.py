@@ -3,10 +3,21 @@
     write_report(results, directory, *, quick=False, command="", wall_seconds=None) -> Path
         writes into `directory`: figures/<study>*.png (drawn by each study's registered `plot`),
         <study>.csv (the rows of StudyResult.table), results.json ({"studies": [to_dict()...]}),
-        and last report.html; returns the path of report.html. Every file is written atomically.
-    results_json(results, figures=None) -> str     the JSON text (`tpjb validate --json` too)
-    table_csv(rows) -> str                         CSV text of table rows
+        timing.json (the wall times) and last report.html; returns the path of report.html.
+        Every file is written atomically.
+    results_json(results, figures=None, timing=False) -> str   the JSON text (`tpjb validate
+                                                   --json` too)
+    timing_json(results, wall_seconds=None) -> str the wall times, apart
+    table_csv(rows, timing=False) -> str           CSV text of table rows
     render_html(results, figures, errors, info) -> str
+
+Results and wall times apart. results.json and the CSV tables are results: the same studies on
+the same software give the same bytes. Wall times are not: every study's `seconds`, and every
+metric or table column that is a wall time (`is_wall_time`: named "seconds", "wall_s", or
+ending in "_seconds" / "_wall_s"), are left out of them and written to timing.json instead
+(per study: seconds, those metrics, and those columns by table row), with the whole run's wall
+time. report.html shows both (its wall-time table, and the tables with their wall-time columns)
+and is a record of one run: it also carries the date it was written.
 
 The HTML needs nothing but itself: figures are embedded as base64 data URIs, the style sheet is
 inline, there is no script and no reference to any other file or address. It opens with
@@ -131,16 +142,52 @@ def _failures_first(results) -> list:
 
 
 # ---- JSON and CSV ----------------------------------------------------------------------------
-def results_json(results, figures: dict | None = None) -> str:
+def is_wall_time(name) -> bool:
+    """True for a metric or column name that holds a wall time [s] (module docstring)."""
+    name = str(name)
+    return (name in ("seconds", "wall_s") or name.endswith("_seconds")
+            or name.endswith("_wall_s"))
+
+
+def _without_wall_times(doc: dict) -> dict:
+    """A StudyResult.to_dict() without its wall times (seconds, wall-time metrics and columns)."""
+    d = {k: v for k, v in doc.items() if k != "seconds"}
+    d["metrics"] = {k: v for k, v in doc["metrics"].items() if not is_wall_time(k)}
+    d["table"] = [{k: v for k, v in row.items() if not is_wall_time(k)} for row in doc["table"]]
+    return d
+
+
+def results_json(results, figures: dict | None = None, timing: bool = False) -> str:
     """{"studies": [StudyResult.to_dict() ...]} as standard JSON (non-finite numbers are None);
-    `figures`: study name -> figure paths to list instead of the result's own."""
+    `figures`: study name -> figure paths to list instead of the result's own; without `timing`,
+    the wall times are left out (module docstring: they are in `timing_json`)."""
     docs = []
     for r in results:
         d = r.to_dict()
+        if not timing:
+            d = _without_wall_times(d)
         if figures is not None and r.name in figures:
             d["figures"] = [str(p) for p in figures[r.name]]
         docs.append(d)
     return json.dumps({"studies": docs}, indent=2, allow_nan=False)
+
+
+def timing_json(results, wall_seconds: float | None = None) -> str:
+    """The wall times that `results_json` leaves out, as JSON: {"note", "wall_seconds" (the whole
+    run, null when not given), "studies": {name: {"seconds", "metrics": {wall-time metrics},
+    "table": {row index: {wall-time columns}}}}}."""
+    studies = {}
+    for r in results:
+        d = r.to_dict()
+        rows = {str(i): {k: v for k, v in row.items() if is_wall_time(k)}
+                for i, row in enumerate(d["table"])}
+        studies[r.name] = {"seconds": d["seconds"],
+                           "metrics": {k: v for k, v in d["metrics"].items() if is_wall_time(k)},
+                           "table": {i: row for i, row in rows.items() if row}}
+    doc = {"note": "wall-clock times of this validation run; not results (results.json and the "
+                   "CSV tables leave them out so that the same studies give the same files)",
+           "wall_seconds": wall_seconds, "studies": studies}
+    return json.dumps(_finite(doc), indent=2, allow_nan=False)
 
 
 def _csv_value(value) -> str:
@@ -161,10 +208,12 @@ def _finite(value):
     return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
-def table_csv(rows: list[dict]) -> str:
+def table_csv(rows: list[dict], timing: bool = False) -> str:
     """CSV text of `rows`: a header of every key (first appearance order), one line per row,
-    missing cells empty, floats in full precision, nested values (lists, dicts) as JSON text."""
-    keys = list(dict.fromkeys(k for row in rows for k in row))
+    missing cells empty, floats in full precision, nested values (lists, dicts) as JSON text;
+    without `timing`, wall-time columns (`is_wall_time`) are left out."""
+    keys = [k for k in dict.fromkeys(k for row in rows for k in row)
+            if timing or not is_wall_time(k)]
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(keys)
@@ -474,6 +523,7 @@ def write_report(results, directory, *, quick: bool = False, command: str = "",
             write_atomic(directory / f"{_slug(r.name)}.csv", table_csv(r.table))
     relative = {k: [os.path.relpath(p, directory) for p in v] for k, v in figures.items()}
     write_atomic(directory / "results.json", results_json(results, relative))
+    write_atomic(directory / "timing.json", timing_json(results, wall_seconds))
     info = {"software": provenance.software(), "machine": provenance.machine(),
             "command": command, "quick": quick, "wall_seconds": wall_seconds,
             "written": datetime.datetime.now().astimezone().isoformat(timespec="seconds")}

@@ -3,9 +3,11 @@
 name, seconds, the first line of its message, cut to the terminal width (100 characters when the
 output is not a terminal); then the totals and the path of the report.
 
---report DIR writes DIR/report.html (one self-contained file), DIR/results.json and a CSV per study
-table (`tpjb.validation.report`); the full metrics are there and in the JSON, not on the console.
---json PATH writes the JSON alone; with "-" it goes to stdout and the table to stderr. Progress
+--report DIR writes DIR/report.html (one self-contained file), DIR/results.json, DIR/timing.json
+and a CSV per study table (`tpjb.validation.report`); the full metrics are there and in the JSON,
+not on the console. --json PATH writes the JSON alone (without the wall times: they go to the
+sidecar PATH-without-.json + ".timing.json", so that the same studies give the same file); with
+"-" it goes to stdout, wall times included, and the table to stderr. Progress
 (which study runs) goes to stderr: a bar on a terminal, one line per finished study in a log. The
 built-in case files each study reads are recorded for the report's provenance
 (`tpjb.validation.provenance`). The report folder and `--jobs N` are passed to the studies that
@@ -65,7 +67,7 @@ def _size(path) -> str:
 def _cmd_validate(args) -> int:
     from tpjb.nonlinear.results import write_atomic
     from tpjb.validation import progress, provenance, registry
-    from tpjb.validation.report import results_json, write_report
+    from tpjb.validation.report import results_json, timing_json, write_report
 
     t0 = time.perf_counter()
     known = registry.available()
@@ -92,11 +94,12 @@ def _cmd_validate(args) -> int:
         bar.set_postfix_str("")
     wall = time.perf_counter() - t0
     if args.json:
-        text = results_json(results)
-        if to_stdout_json:
-            print(text)
-        else:
-            write_atomic(args.json, text)
+        if to_stdout_json:              # a stream, not a result file: with the wall times
+            print(results_json(results, timing=True))
+        else:                           # the results; the wall times in the sidecar beside it
+            write_atomic(args.json, results_json(results))
+            stem = args.json[:-5] if args.json.endswith(".json") else args.json
+            write_atomic(f"{stem}.timing.json", timing_json(results, wall))
     report = None
     if args.report:
         command = shlex.join(["tpjb", *getattr(args, "argv", ["validate"])])
