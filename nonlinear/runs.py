@@ -48,7 +48,7 @@ from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_H, C_JAC
 from tpjb.nonlinear.problems import CONTACT_BEARING_STRIDE, bearing_problem, machine_problem
 from tpjb.nonlinear.results import (STATUS_FINISHED, STATUS_RUNNING, STATUS_STOPPED,
                                     MachineResult, TransientResult, normalize_status, periodicity,
-                                    read_timing, software_version)
+                                    software_version)
 from tpjb.nonlinear.step_stats import (EPISODE_LOADED, BearingRecords, MachineRecords,
                                        bearing_stats, machine_stats, records)
 from tpjb.nonlinear.system import FORCE_FX, FORCE_FY
@@ -123,9 +123,9 @@ class Integrator:
                 "t_end_s": float(c[C_T])}
 
     def timing(self) -> dict:
-        """Wall-clock measurements (not results): wall_s [s] spent integrating (over the run and
-        the runs it was resumed from, as far as their timing sidecars tell), and resumed_at_s,
-        the simulated time [s] this process continued from (absent when it started at t0)."""
+        """Wall-clock measurements (not results): wall_s [s] spent integrating in this process,
+        and, for a run continued from a checkpoint, resumed_at_s, the simulated time [s] it
+        continued from (wall_s then counts from there)."""
         out = {"wall_s": self.wall}
         if self.resumed_at is not None:
             out["resumed_at_s"] = self.resumed_at
@@ -224,7 +224,6 @@ class Integrator:
         self.counters[:] = st["counters"]
         self.stats.pads.episode[:] = st["in_episode"]
         self.stats.pads.episode_max[:] = st["episode_max"]
-        self.wall = float(read_timing(path).get("wall_s", 0.0))
         self.resumed_at = self.t
         self.y = ck.state[-1].copy()
         self.system.rhs(self.t, self.y)
@@ -505,6 +504,16 @@ class MachineIntegrator(Integrator):
         st.pads.pads[:, :nr] = ck.rev_pads
 
 
+def _save_checkpoint(result, path) -> None:
+    """Write a checkpoint without a timing sidecar (its callers delete checkpoints they are done
+    with; the wall time belongs to the final result's sidecar, written by whoever saves it)."""
+    timing, result.timing = result.timing, {}
+    try:
+        result.save(path)
+    finally:
+        result.timing = timing
+
+
 def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
                 dt_out: float | None = None, chunks: int = 100, progress=True,
                 checkpoint: str | None = None, resume: bool = False):
@@ -545,11 +554,11 @@ def run_machine(system, y0, t_end: float, *, tolerance: Tolerance = Tolerance(),
             if code != RUN_DONE:
                 err = integ.failure(code)
                 if checkpoint:
-                    err.partial.save(checkpoint)
+                    _save_checkpoint(err.partial, checkpoint)
                 raise err
             if checkpoint:
-                integ.result(STATUS_RUNNING, f"checkpoint at t = {integ.t:.6g} s",
-                             {"resume": integ.resume_state()}).save(checkpoint)
+                _save_checkpoint(integ.result(STATUS_RUNNING, f"checkpoint at t = {integ.t:.6g} s",
+                                              {"resume": integ.resume_state()}), checkpoint)
             if bar is not None:
                 w = speed_at(integ.t, system.mp)[0] * 30 / math.pi
                 bar.set_postfix_str(f"{w:.0f} rpm, t = {integ.t:.4f} s")

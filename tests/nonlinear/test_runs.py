@@ -142,9 +142,14 @@ def test_machine_run_resumes_from_checkpoint(tmp_path):
     resumed = run_machine(ms, y0 + 1.0, t_end, chunks=4, progress=False, checkpoint=ck,
                           resume=True)   # y0 + 1 is ignored: the checkpoint's state is used
     assert resumed.t.shape == full.t.shape
-    # same steps from the same state: identical to roundoff (film active sets only warm-start)
-    assert np.allclose(resumed.state, full.state, rtol=1e-10, atol=1e-14)
-    assert np.allclose(resumed.rev_pads, full.rev_pads, rtol=1e-10, atol=1e-9)
+    # the checkpoint holds the loop's whole state between steps (time, step to try, output
+    # index, counters, statistics, episode flags) and the state is the last record, at the
+    # chunk's end: the same steps follow, bit for bit (the film's active sets only warm-start
+    # its solve, which converges to the same set)
+    for k in full.ARRAY_FIELDS:
+        np.testing.assert_array_equal(getattr(resumed, k), getattr(full, k), err_msg=k)
+    assert resumed.solver == full.solver and "wall_s" not in full.solver
+    assert full.timing["wall_s"] > 0 and "resumed_at_s" in resumed.timing
 
 
 def test_machine_contact_message_names_bearing_pad_and_speed():

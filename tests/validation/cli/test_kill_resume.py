@@ -200,3 +200,27 @@ def test_full_or_read_only_folder_in_a_run(tmp_path, err):
     assert "Traceback" not in stderr
     assert not (out / NAME).exists()
     assert [f.name for f in out.iterdir()] == []         # the temporary file was removed
+
+
+@pytest.mark.parametrize("err", [errno.ENOSPC, errno.EROFS])
+def test_orbit_out_into_a_full_or_read_only_folder(tmp_path, capsys, monkeypatch, err):
+    """A write that fails after part of its bytes (in this process): one line naming the file,
+    status 2, the previous file under the name unchanged, no temporary file left."""
+    from tpjb.nonlinear import results as res
+    from tpjb.validation.cli import main
+
+    out = tmp_path / "orbit.npz"
+    out.write_bytes(b"the previous file")
+
+    def failing(fh, arrays):
+        fh.write(b"PK\x03\x04 part of a zip")
+        raise OSError(err, os.strerror(err))
+
+    monkeypatch.setattr(res, "write_npz", failing)
+    code = main(["orbit", "table1_bearing", "--speed", "3600rpm", "--rotating-load", "2000lbf",
+                 "--revolutions", "2", "--cells", "16", "--no-progress", "--out", str(out)])
+    assert code == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert lines[-1] == f"tpjb orbit: cannot write or read a file ({os.strerror(err)}): {out}"
+    assert out.read_bytes() == b"the previous file"
+    assert [f.name for f in tmp_path.iterdir()] == ["orbit.npz"]
