@@ -207,7 +207,8 @@ class TransientResult(RunResult):
         return cls(**arrays, state_names=list(meta.get("state_names", [])), metadata=meta)
 
 
-def save_arrays(path, arrays: dict, metadata: dict, units: dict, timing: dict | None = None) -> str:
+def save_arrays(path, arrays: dict, metadata: dict, units: dict,
+                timing: dict | None = None) -> str:
     """Atomic .npz writer shared by the result types: arrays plus metadata (with format, software
     version and units) as one JSON string, and the content checksum; temporary file in the target
     folder, then os.replace (`write_atomic`); bytes set by the content alone (`write_npz`).
@@ -323,8 +324,9 @@ def write_atomic(path, data) -> str:
 
     The temporary file is ``.<name>.tmp-<pid>-<random>`` (hidden; never a result name); on any
     error it is removed and the error re-raised; an OSError (a full disk, ENOSPC; a read-only
-    folder, EACCES / EROFS) is raised again naming `path` as its filename. One left by a process killed mid-write (no
-    Python error handling runs on SIGKILL) is removed by the next write of the same target."""
+    folder, EACCES / EROFS) is raised again naming `path` as its filename. A temporary file left
+    by a process killed mid-write (no Python error handling runs on SIGKILL) is removed by the
+    next write of the same target, once its writer process is gone."""
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     tmp = None

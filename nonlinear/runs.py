@@ -70,8 +70,9 @@ class Integrator:
        values (`_control(t_end)`) and may limit t_end (`_end(t_end)`).
     3. `result(status, message, extra)` assembles the common metadata (kind, version, input,
        tolerance, method, status, message, solver counters) around the subclass's
-       (`_metadata()`, `_result(meta, recs)`), and sets its `timing` (wall time, not a result); `failure(code)` the SimulationError from the
-       subclass's `_reason(code)`; `resume_state()` / `restore(path)` checkpoints.
+       (`_metadata()`, `_result(meta, recs)`) and sets its `timing` (wall time, not a result);
+       `failure(code)` the SimulationError from the subclass's `_reason(code)`;
+       `resume_state()` / `restore(path)` checkpoints.
     """
 
     kind = ""
