@@ -4,6 +4,8 @@ input; the designs are the full grid of the axes' levels.
     load_space(name_or_path, machine=None) -> Space     (a built-in space name or a path)
     Space.designs() -> (Design, ...)                    base design first, then the grid in order
     Space.restrict({axis: [level, ...]}) -> Space        a sub-grid (the quick study)
+    Design.value(bearing, parameter, base_bearing)       the design's input, else the base value
+    bearing_input(bearing, parameter) -> value           a built Bearing's value of an input
     available_spaces() -> [(name, summary)]             the built-in spaces
 
 File layout (values with units as in case files; every error names the file, the key and the value)::
@@ -97,6 +99,21 @@ SHORTHANDS = {"taper_arc": ("leading_taper_arc", "trailing_taper_arc"),
 BASE = "base"
 
 
+def bearing_input(bearing, parameter: str):
+    """The value of design input `parameter` on a built `tpjb.nonlinear.bearing.Bearing`, in the
+    SI units `Design.si` gives: the Bearing attribute path `PARAMETERS[parameter].attribute`
+    ("pivot.radius", "leading_taper.depth", ...) read part by part. None where the bearing holds
+    None (the socket radius of a sphere-on-flat pivot, the stiffness of a non-flexure pivot). An
+    unknown parameter is an InputError; a path the Bearing lacks is an AttributeError (a wrong
+    `PARAMETERS` entry, not an input)."""
+    if parameter not in PARAMETERS:
+        raise InputError("parameter", parameter, "one of " + ", ".join(PARAMETERS))
+    obj = bearing
+    for part in PARAMETERS[parameter].attribute.split("."):
+        obj = getattr(obj, part)
+    return obj
+
+
 @dataclass(frozen=True)
 class Design:
     """One candidate: `id`, the axis level indices (`levels`, empty for the base design), and the
@@ -119,6 +136,12 @@ class Design:
             if b == bearing and p == parameter:
                 return s
         return None
+
+    def value(self, bearing: str, parameter: str, base_bearing):
+        """The SI value of `parameter` of `bearing` in this design: its own (`si`) where it
+        changes it, else the base case's built `base_bearing`'s (`bearing_input`)."""
+        v = self.si(bearing, parameter)
+        return bearing_input(base_bearing, parameter) if v is None else v
 
     def identity(self) -> list:
         """JSON form of what the design changes (its id is a label, not part of it)."""

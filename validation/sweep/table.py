@@ -28,12 +28,6 @@ SCALE = {"": 1.0, "deg": DEG, "in": INCH, "mil": MIL, "lbf": LBF, "lbf/in": LBF_
          "rpm": RPM, "cpm": RPM, "kW": 1e3, "%": 0.01}
 
 
-def _attr(obj, path: str):
-    for part in path.split("."):
-        obj = getattr(obj, part, None)
-    return obj
-
-
 def _si_to(value, unit: str):
     if isinstance(value, (int, float)) and not isinstance(value, bool):
         return float(value) / SCALE[unit] if unit in SCALE and unit else value
@@ -82,8 +76,7 @@ def rows(space, designs, base_bearings: dict, linear: dict, startup: dict, ranki
                "reason": lin.reason,
                "levels": "; ".join(f"{k}={v}" for k, v in space.level_labels(d).items()) or "base"}
         for b, p in varied:
-            v = d.si(b, p)
-            row[f"{b}.{p}"] = _attr(base_bearings[b], PARAMETERS[p].attribute) if v is None else v
+            row[f"{b}.{p}"] = d.value(b, p, base_bearings[b])
         row.update({"linear_score": rk.linear_score if rk else NAN,
                     "least_log_dec": lin.least_log_dec, "least_log_dec_speed": lin.least_log_dec_speed,
                     "least_log_dec_frequency": lin.least_log_dec_frequency, "min_film": lin.min_film,

@@ -50,30 +50,50 @@ def test_overlapping_designs_are_the_five_pads_of_80_deg(space):
 
 
 def test_the_papers_alternate_design_is_one_grid_point(space):
-    from tpjb.validation.sweep.space import PARAMETERS
+    from tpjb.validation.sweep.space import PARAMETERS, bearing_input
 
     paper = cases.load("compressor_alternate_bearings").bearings
     base = {s.name: s.bearing for s in cases.load(space.machine).machine.bearings}
 
-    def attr(obj, path):
-        for part in path.split("."):
-            obj = getattr(obj, part)
-        return obj
-
     def inputs(d, b):
-        return {p: (d.si(b, p) if d.si(b, p) is not None else attr(base[b], spec.attribute))
-                for p, spec in PARAMETERS.items()}
+        return {p: d.value(b, p, base[b]) for p in PARAMETERS}
 
     # the designs whose every input equals Table 4's (exact floats: both sides parse the same text
     # or the same unit constant; pad_count and pad_arc checked first)
     hits = [d for d in space.designs()
-            if all(inputs(d, b) == {p: attr(paper[b], spec.attribute) for p, spec in PARAMETERS.items()}
+            if all(inputs(d, b) == {p: bearing_input(paper[b], p) for p in PARAMETERS}
                    for b in paper)]
     assert [d.id for d in hits] == ["d0142"]
     # and the case parser builds Table 4's bearings from it (but the base case's pad tilt stop)
     with variant_case(hits[0], base_machine(space.machine)) as (mc, _):
         built = {s.name: s.bearing for s in mc.machine.bearings}
     assert all(dataclasses.replace(built[n], pad_stop_film=None) == paper[n] for n in paper)
+
+
+def test_design_values_are_the_inputs_of_the_bearings_its_case_builds(space):
+    # the design writes each input to its case-file key (PARAMETERS keys); the case parser reads it
+    # back into the Bearing; the attribute path (PARAMETERS attribute) must find that same value
+    # (an input the design leaves alone: the base case's). Exact floats: the design's SI value and
+    # the parser's come from the same text through the same unit conversion.
+    from tpjb.validation.sweep.space import PARAMETERS, bearing_input
+
+    base = {s.name: s.bearing for s in cases.load(space.machine).machine.bearings}
+    flat = base_machine(space.machine)
+    designs = {d.id: d for d in space.designs()}
+    # d0002: the taper only; d0142: the paper's alternate; d0144: every axis at its last level
+    assert all(designs["d0144"].si("impeller_end", p) is not None for p in
+               ("pad_count", "pad_arc", "set_clearance", "length", "preload", "trailing_taper_depth"))
+    for d in (designs["d0002"], designs["d0142"], designs["d0144"]):
+        with variant_case(d, flat) as (mc, _):
+            built = {s.name: s.bearing for s in mc.machine.bearings}
+        for b in base:
+            for p in PARAMETERS:
+                assert bearing_input(built[b], p) == d.value(b, p, base[b]), (d.id, b, p)
+    # a sphere-on-flat pivot has no socket radius and no stiffness: None, not an error
+    assert bearing_input(base["impeller_end"], "pivot_socket_radius") is None
+    assert bearing_input(base["impeller_end"], "pivot_kind") == base["impeller_end"].pivot.kind
+    with pytest.raises(InputError, match="pad_size"):
+        bearing_input(base["impeller_end"], "pad_size")
 
 
 def test_range_values_and_per_bearing_tables(tmp_path):
@@ -114,6 +134,7 @@ levels = ["base", { taper_arc = "5 deg", taper_depth = { coupling_end = "5 mil" 
      "axis[1].parameter"),
     ('[[axis]]\nparameter = "length"\nvalues = [{ thrust_end = "4 in" }]', "axis[0].values[0].thrust_end"),
     ('[[axis]]\nparameter = "pivot_kind"\nvalues = ["hinge"]', "axis[0].values[0]"),
+    ('[[axis]]\nparameter = "preload"\nvalues = [0.1]\n[screen]\ntop = -1', "screen.top"),
 ])
 def test_bad_space_files_name_the_key(tmp_path, body, field):
     f = tmp_path / "bad.toml"

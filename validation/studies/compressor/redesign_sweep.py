@@ -91,20 +91,14 @@ def alternate_designs(space) -> list[str]:
     case's, equal to the paper's bearing attribute; a design that differs in one cannot build equal
     bearings), then confirmed by building the candidate's case."""
     from tpjb.reference import cases
-    from tpjb.validation.sweep.space import PARAMETERS
+    from tpjb.validation.sweep.space import PARAMETERS, bearing_input
     from tpjb.validation.sweep.variant import base_machine, variant_case
 
     paper = cases.load("compressor_alternate_bearings").bearings
     base = {s.name: s.bearing for s in cases.load(space.machine).machine.bearings}
 
-    def attr(obj, path):
-        for part in path.split("."):
-            obj = getattr(obj, part)
-        return obj
-
     def same_inputs(d, b):
-        return all((d.si(b, p) if d.si(b, p) is not None else attr(base[b], spec.attribute))
-                   == attr(paper[b], spec.attribute) for p, spec in PARAMETERS.items())
+        return all(d.value(b, p, base[b]) == bearing_input(paper[b], p) for p in PARAMETERS)
 
     found = []
     flat = base_machine(space.machine)
