@@ -92,6 +92,8 @@ def register(subparsers) -> None:
     p.add_argument("--stage", choices=("linear", "all"), default="all",
                    help="linear: the screen only; all (default): screen, then startups of the best")
     p.add_argument("--top", type=int, default=None,
-                   help="designs passed to the startups (default: the space's [screen] top)")
+                   help="designs passed to the startups, the best N passing the screen by the "
+                        "linear score (default: the space's [screen] top; the base design is "
+                        "started as well)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_sweep)

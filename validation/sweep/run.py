@@ -99,11 +99,15 @@ def run_sweep(space, out=None, *, jobs: int = 1, scheduler=None, stages=("linear
               on_record=None, always=("base",)) -> SweepResult:
     """Run the sweep of `space` (a `space.Space`) (module docstring). jobs / scheduler: the route
     (`engine.evaluate`); cache_dir: the record cache (default `<out>/cache`, none without out);
-    top: overrides the space's number of designs for the startup stage; on_record: passed to
-    `engine.evaluate`; always: designs started whatever their screen."""
+    top: overrides the space's number of designs for the startup stage (its [screen] top), a whole
+    number >= 0; on_record: passed to `engine.evaluate`; always: designs started whatever their
+    screen."""
+    from tpjb.nonlinear.errors import InputError
     from tpjb.reference import cases
 
-    rules = space.rules if top is None else dataclasses.replace(space.rules, top=int(top))
+    if top is not None and (isinstance(top, bool) or not isinstance(top, int) or top < 0):
+        raise InputError("top", top, "a whole number >= 0 of designs for the startup stage")
+    rules = space.rules if top is None else dataclasses.replace(space.rules, top=top)
     case = sweep_case(space, out, resume)
     if cache_dir is None and out is not None:
         cache_dir = os.path.join(os.fspath(out), "cache")

@@ -28,6 +28,15 @@ def test_sweep_command_writes_table_and_figures(tiny_space_file, tmp_path, capsy
     # the same sweep again: everything from the cache
     assert main(["sweep", tiny_space_file, "--out", str(out), "--jobs", "1", "--no-progress"]) == 0
     assert "computed 0, cached 4" in capsys.readouterr().out
+    # --top 0 instead of the space's top = 1: only the base design is started (from the cache)
+    assert main(["sweep", tiny_space_file, "--out", str(out), "--jobs", "1", "--no-progress",
+                 "--top", "0"]) == 0
+    assert "startups: 1 designs x 1 runs; computed 0, cached 1" in capsys.readouterr().out
+    assert set(json.loads((out / "sweep.json").read_text())["startup_runs"]) == {"base"}
+    # a negative count is refused in one line before anything runs
+    assert main(["sweep", tiny_space_file, "--out", str(out), "--top", "-1"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("tpjb sweep: ") and "top = -1" in err and "\n" not in err
 
 
 def test_sweep_command_rejects_a_bad_space(tmp_path, capsys):

@@ -67,6 +67,13 @@ def test_screen_gates_and_linear_score():
             "d4": _lin("d4", min_film=1e-6)}
     # base fails the screen but is always started; d1, d2 are the two best passing
     assert select_for_startup(recs, rules) == ["base", "d1", "d2"]
+    # top N: the N best passing by score (d1 10/50 = 0.2, d2 60/50 = 1.2, d3 500/100 = 5; d4 fails
+    # the film gate); more than pass gives every passing design; 0 only those always started
+    assert select_for_startup(recs, Rules(min_film=1e-5, min_log_dec=0.1, top=1)) == ["base", "d1"]
+    assert select_for_startup(recs, Rules(min_film=1e-5, min_log_dec=0.1, top=9)) == \
+        ["base", "d1", "d2", "d3"]
+    assert select_for_startup(recs, Rules(min_film=1e-5, min_log_dec=0.1, top=0)) == ["base"]
+    assert select_for_startup(recs, Rules(min_film=1e-5, min_log_dec=0.1, top=0), always=()) == []
 
 
 def test_pareto_layers_by_hand():
