@@ -18,14 +18,16 @@ journal), a missing or unknown key, an empty table, overlapping pads, a bad [mod
 ``extends`` chain (missing base, a cycle); or the file's bytes are damaged (non-UTF-8 bytes, cut
 short). `write_mutant(tmp, mutant)` writes the result and returns the path to load.
 
-The writer is this module's own (`dumps`): every table as an inline table, which is valid TOML 1.0
-for any nesting, so the mutated document is exactly the dict the strategy built.
+The writer is the sweep's (`tpjb.validation.sweep.toml_text.dumps`, whose round trip
+tomllib.loads(dumps(d)) == d for every document of TOML values has its own hypothesis test), so the
+mutated document is exactly the dict the strategy built. The wall-time budget and the in-process
+command line come from the tests' shared fixtures (`tests/conftest.py`: `wall_budget_cm`,
+`cli_outcome`).
 """
 
 from __future__ import annotations
 
 import copy
-import json
 import math
 import re
 import tomllib
@@ -33,6 +35,8 @@ from importlib import resources
 from pathlib import Path
 
 from hypothesis import strategies as st
+
+from tpjb.validation.sweep.toml_text import dumps
 
 CASES_DIR = Path(str(resources.files("tpjb.reference.cases")))
 CASE_FILES = sorted(p.name for p in CASES_DIR.glob("*.toml"))
@@ -262,39 +266,6 @@ def mutants(draw, files=CASE_FILES):
 
 
 # ---- writing ------------------------------------------------------------------------------------
-_BARE = re.compile(r"^[A-Za-z0-9_-]+$")
-
-
-def _key(k) -> str:
-    k = str(k)
-    return k if _BARE.match(k) else json.dumps(k, ensure_ascii=False)
-
-
-def _val(v) -> str:
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, str):
-        return json.dumps(v, ensure_ascii=False)
-    if isinstance(v, list):
-        return "[" + ", ".join(_val(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{" + ", ".join(f"{_key(k)} = {_val(x)}" for k, x in v.items()) + "}"
-    raise TypeError(type(v))
-
-
-def dumps(doc: dict) -> str:
-    """TOML text of `doc`: one ``key = <inline value>`` line per top-level key."""
-    return "".join(f"{_key(k)} = {_val(v)}\n" for k, v in doc.items())
-
-
 def write_mutant(folder: Path, mutant) -> Path:
     """Write `mutant` (from `mutants`) into `folder`; returns the path to load."""
     name, doc = mutant
@@ -316,11 +287,7 @@ def write_mutant(folder: Path, mutant) -> Path:
 
 
 # ---- the tests ----------------------------------------------------------------------------------
-import contextlib          # noqa: E402
-import io                  # noqa: E402
-import signal              # noqa: E402
 import tempfile            # noqa: E402
-import time                # noqa: E402
 
 import pytest              # noqa: E402
 from hypothesis import HealthCheck, given, settings  # noqa: E402
@@ -340,21 +307,6 @@ SLOW = settings(DEFAULT, max_examples=2500)
 BEARING_FILES = [n for n in CASE_FILES
                  if tomllib.loads((CASES_DIR / n).read_text(encoding="utf-8"))["case"].get(
                      "kind", "bearing") == "bearing" or "bearings" in n or n.startswith("table1")]
-
-
-@contextlib.contextmanager
-def budget(seconds: float = BUDGET_S):
-    """Raise TimeoutError in the main thread after `seconds` of wall time (a hang fails the test)."""
-    def _alarm(signum, frame):
-        raise TimeoutError(f"no answer within {seconds:g} s")
-
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
 
 
 def check_input_error(exc: InputError, path: Path) -> None:
@@ -383,9 +335,10 @@ def cheap_run(case) -> None:
         assert res.min_film > 0.0
 
 
-def load_and_run(path: Path) -> str:
-    """'input error' / 'loaded' / 'stopped' outcome of one mutant; anything else fails the test."""
-    with budget():
+def load_and_run(path: Path, budget) -> str:
+    """'input error' / 'loaded' / 'stopped' outcome of one mutant; anything else fails the test.
+    budget: the `wall_budget_cm` fixture (a hang fails the test after BUDGET_S)."""
+    with budget(BUDGET_S, "no answer"):
         try:
             case = cases.load(path)
         except InputError as exc:
@@ -402,41 +355,31 @@ def load_and_run(path: Path) -> str:
 import numpy as np  # noqa: E402
 
 
-def _fuzz_load(mutant):
+def _fuzz_load(mutant, budget):
     with tempfile.TemporaryDirectory() as folder:
-        load_and_run(write_mutant(Path(folder), mutant))
+        load_and_run(write_mutant(Path(folder), mutant), budget)
 
 
 @DEFAULT
 @given(mutants())
-def test_mutated_case_files_end_in_input_error_or_load_and_run(mutant):
-    _fuzz_load(mutant)
+def test_mutated_case_files_end_in_input_error_or_load_and_run(wall_budget_cm, mutant):
+    _fuzz_load(mutant, wall_budget_cm)
 
 
 @pytest.mark.slow
 @SLOW
 @given(mutants())
-def test_mutated_case_files_end_in_input_error_or_load_and_run_many(mutant):
-    _fuzz_load(mutant)
+def test_mutated_case_files_end_in_input_error_or_load_and_run_many(wall_budget_cm, mutant):
+    _fuzz_load(mutant, wall_budget_cm)
 
 
-def _fuzz_cli(mutant):
-    from tpjb.validation.cli import main
-
+def _fuzz_cli(mutant, cli_outcome):
+    """Exit 0 with nothing on stderr, or 2 with one line (`CliOutcome.check`)."""
     with tempfile.TemporaryDirectory() as folder:
         path = write_mutant(Path(folder), mutant)
-        err, out = io.StringIO(), io.StringIO()
-        with budget(), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-            try:
-                code = main(["coefficients", str(path), "--speed", "3600:3600:1"])
-            except SystemExit as exc:         # argparse's own exit
-                code = exc.code
-    lines = err.getvalue().strip().splitlines()
-    assert code in (0, 2), (code, err.getvalue())
-    if code == 2:
-        assert len(lines) == 1 and lines[0].startswith("tpjb coefficients: "), err.getvalue()
-    else:
-        assert not lines, err.getvalue()
+        outcome = cli_outcome(["coefficients", str(path), "--speed", "3600:3600:1"], BUDGET_S,
+                              "no answer")
+    outcome.check(allowed=(0, 2), prefix="tpjb coefficients: ")
 
 
 CLI = settings(DEFAULT, max_examples=60)
@@ -444,15 +387,15 @@ CLI = settings(DEFAULT, max_examples=60)
 
 @CLI
 @given(mutants(BEARING_FILES))
-def test_mutated_bearing_case_through_the_command_line_exits_0_or_2_with_one_line(mutant):
-    _fuzz_cli(mutant)
+def test_mutated_bearing_case_through_the_command_line_exits_0_or_2_with_one_line(cli_outcome, mutant):
+    _fuzz_cli(mutant, cli_outcome)
 
 
 @pytest.mark.slow
 @settings(CLI, max_examples=600)
 @given(mutants(BEARING_FILES))
-def test_mutated_bearing_case_through_the_command_line_many(mutant):
-    _fuzz_cli(mutant)
+def test_mutated_bearing_case_through_the_command_line_many(cli_outcome, mutant):
+    _fuzz_cli(mutant, cli_outcome)
 
 
 @pytest.mark.parametrize("name", CASE_FILES)

@@ -4,9 +4,9 @@ long computation starts.
 Each example is one `tpjb` command with its arguments drawn from good and bad values, at least one
 bad: speed ranges with a zero step, reversed, unparsable or with units of another dimension;
 quantities with wrong units; unbalance specs naming no station of the case; output paths in a
-missing folder that cannot be made, a read-only folder (/proc, where nobody can create
-files), under a file, or naming a
-folder; out-of-range counts. The command runs in-process (`tpjb.validation.cli.main`) under a wall
+missing folder that cannot be made, a read-only folder (/proc, where nobody can create files),
+under a file, or naming a folder; out-of-range counts. The command runs in-process
+(`tpjb.validation.cli.main`, through the `cli_outcome` fixture of tests/conftest.py) under a wall
 time budget, `BUDGET_S`: a bad argument found only after the computation would take minutes for
 these commands (a 7000-speed coefficient sweep, a startup ramp), so returning within the budget
 shows that it was refused before the computation started.
@@ -14,16 +14,11 @@ shows that it was refused before the computation started.
 
 from __future__ import annotations
 
-import contextlib
-import io
 import os
-import signal
-import time
 
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from tpjb.validation.cli import main
 
 # Time to parse the arguments, load one case file and refuse: well under a second once the modules
 # are imported (the `folder` fixture imports them first); 30 s leaves room for a shared machine
@@ -116,32 +111,6 @@ def bad_command_lines(draw, tmp):
     return argv
 
 
-@contextlib.contextmanager
-def budget(seconds: float = BUDGET_S):
-    def _alarm(signum, frame):
-        raise TimeoutError(f"not refused within {seconds:g} s")
-
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, old)
-
-
-def run_cli(argv) -> tuple[int, str, float]:
-    """(exit status, stderr, seconds) of one in-process `tpjb` command."""
-    err, out = io.StringIO(), io.StringIO()
-    t0 = time.perf_counter()
-    with budget(), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-        try:
-            code = main(argv)
-        except SystemExit as exc:          # argparse's usage error
-            code = exc.code
-    return code, err.getvalue(), time.perf_counter() - t0
-
-
 @pytest.fixture(scope="module")
 def folder(tmp_path_factory):
     from tpjb.validation.cli import build_parser
@@ -156,11 +125,8 @@ def folder(tmp_path_factory):
     return str(tmp)
 
 
-def _check(argv, folder):
-    code, err, _ = run_cli(argv)
-    lines = err.strip().splitlines()
-    assert code == 2, (argv, code, err)
-    assert len(lines) == 1 and lines[0].startswith("tpjb"), (argv, err)
+def _check(argv, folder, cli_outcome):
+    cli_outcome(argv, BUDGET_S).check(allowed=(2,), prefix="tpjb")
     # nothing was written: the good output paths stay absent
     assert not any(n.startswith("good") for n in os.listdir(folder)), (argv, os.listdir(folder))
     assert not os.path.exists(os.path.join(folder, "runs")), argv
@@ -168,15 +134,15 @@ def _check(argv, folder):
 
 @settings(max_examples=200, deadline=None, suppress_health_check=list(HealthCheck))
 @given(data=st.data())
-def test_bad_command_lines_exit_2_with_one_line_before_computing(folder, data):
-    _check(data.draw(bad_command_lines(folder)), folder)
+def test_bad_command_lines_exit_2_with_one_line_before_computing(folder, cli_outcome, data):
+    _check(data.draw(bad_command_lines(folder)), folder, cli_outcome)
 
 
 @pytest.mark.slow
 @settings(max_examples=2000, deadline=None, suppress_health_check=list(HealthCheck))
 @given(data=st.data())
-def test_bad_command_lines_many(folder, data):
-    _check(data.draw(bad_command_lines(folder)), folder)
+def test_bad_command_lines_many(folder, cli_outcome, data):
+    _check(data.draw(bad_command_lines(folder)), folder, cli_outcome)
 
 
 @pytest.mark.parametrize("argv", [
@@ -191,13 +157,13 @@ def test_bad_command_lines_many(folder, data):
      "6930rpm", "--rate", "1rpm/s", "--out", f"{READ_ONLY}/runs"],
     ["validate", "film-limits", "--report", f"{READ_ONLY}/report"],
 ])
-def test_the_issues_examples_are_refused_fast(argv, folder):
-    code, err, seconds = run_cli(argv)
-    assert code == 2 and len(err.strip().splitlines()) == 1, err
-    assert seconds < BUDGET_S
+def test_the_issues_examples_are_refused_fast(argv, folder, cli_outcome):
+    outcome = cli_outcome(argv, BUDGET_S)
+    outcome.check(allowed=(2,), prefix="tpjb")
+    assert outcome.seconds < BUDGET_S
 
 
-def test_read_only_folder_by_permission_bits(tmp_path):
+def test_read_only_folder_by_permission_bits(tmp_path, cli_outcome):
     """A folder without write permission (meaningful only when permission bits apply: not root)."""
     if os.geteuid() == 0:
         pytest.skip("root ignores permission bits; /proc stands for a read-only folder above")
@@ -205,8 +171,8 @@ def test_read_only_folder_by_permission_bits(tmp_path):
     ro.mkdir()
     ro.chmod(0o555)
     try:
-        code, err, _ = run_cli(["coefficients", "table1_bearing", "--speed", "3600",
-                                "--csv", str(ro / "c.csv")])
+        outcome = cli_outcome(["coefficients", "table1_bearing", "--speed", "3600",
+                               "--csv", str(ro / "c.csv")], BUDGET_S)
     finally:
         ro.chmod(0o755)
-    assert code == 2 and "read-only" in err
+    assert outcome.code == 2 and "read-only" in outcome.stderr

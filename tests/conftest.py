@@ -1,0 +1,83 @@
+"""Helpers shared by test folders (the tests run with --import-mode=importlib, so test modules
+cannot import each other: what two folders share is a fixture here).
+
+    wall_budget(seconds, what)  context manager: TimeoutError in the main thread after `seconds`
+                                of wall time (SIGALRM), so a hang fails the test instead of the run
+    run_cli(argv, seconds)      -> CliOutcome: one in-process `tpjb` command under `wall_budget`,
+                                stdout and stderr captured, argparse's SystemExit read as the code
+    CliOutcome.check(allowed, prefix)   the command line's contract: the exit status is one of
+                                `allowed`; status 2 (refused) prints exactly one stderr line that
+                                starts with `prefix`; status 0 prints nothing on stderr
+    fixtures: `cli_outcome` (session) -> run_cli, `wall_budget_cm` (session) -> wall_budget
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import signal
+import time
+from dataclasses import dataclass
+
+import pytest
+
+
+@contextlib.contextmanager
+def wall_budget(seconds: float, what: str = "no answer"):
+    """Raise TimeoutError(f"{what} within {seconds} s") in the main thread after `seconds`."""
+    def _alarm(signum, frame):
+        raise TimeoutError(f"{what} within {seconds:g} s")
+
+    old = signal.signal(signal.SIGALRM, _alarm)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+@dataclass(frozen=True)
+class CliOutcome:
+    """Exit status, captured stderr and stdout, and wall seconds of one `tpjb` command."""
+
+    argv: tuple
+    code: object
+    stderr: str
+    stdout: str
+    seconds: float
+
+    def check(self, allowed=(0, 2), prefix: str = "tpjb") -> None:
+        """Assert the command-line contract (module docstring)."""
+        lines = self.stderr.strip().splitlines()
+        assert self.code in allowed, (self.argv, self.code, self.stderr)
+        if self.code == 2:
+            assert len(lines) == 1 and lines[0].startswith(prefix), (self.argv, self.stderr)
+        elif self.code == 0:
+            assert not lines, (self.argv, self.stderr)
+
+
+def run_cli(argv, seconds: float, what: str = "not refused") -> CliOutcome:
+    """Run `tpjb.validation.cli.main(argv)` in-process under `wall_budget(seconds, what)`."""
+    from tpjb.validation.cli import main
+
+    err, out = io.StringIO(), io.StringIO()
+    t0 = time.perf_counter()
+    with wall_budget(seconds, what), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
+        try:
+            code = main(list(argv))
+        except SystemExit as exc:          # argparse's usage error
+            code = exc.code
+    return CliOutcome(tuple(argv), code, err.getvalue(), out.getvalue(), time.perf_counter() - t0)
+
+
+@pytest.fixture(scope="session")
+def cli_outcome():
+    """`run_cli` (module docstring), for tests in any folder."""
+    return run_cli
+
+
+@pytest.fixture(scope="session")
+def wall_budget_cm():
+    """`wall_budget` (module docstring), for tests in any folder."""
+    return wall_budget
