@@ -1,6 +1,6 @@
 """Progress of long runs: a bar on a terminal, plain lines in a log.
 
-    bar(total, desc="", unit="it", stream=None, min_interval=30.0) -> Progress
+    bar(total, desc="", unit="it", stream=None, min_interval=30.0, closing_line=True) -> Progress
     factory(stream=None, min_interval=30.0) -> callable(total=, unit=, desc=) -> Progress
     is_terminal(stream=None) -> bool
 
@@ -11,7 +11,9 @@ removed when it closes; otherwise nothing is redrawn and no carriage return is w
 line when the run ends, e.g. ``machine: 40/40 chunk done in 57 s, 6300 rpm, t = 0.3810 s
 (finished)`` or ``... 12/40 chunk ... (stopped)``, and, for a long run, a line of the count so
 far at most every `min_interval` seconds. ``write`` prints a line above the bar (terminal) or as
-it is (log).
+it is (log). ``add(n=1)`` raises the total by n, for a display over work that is handed out
+while it runs (a pool of jobs submitted one after another). With ``closing_line=False`` the
+closing line is left out of a log, for a caller that writes its own line per finished step.
 
 `factory()` is what `tpjb.nonlinear.runs` takes as its `progress` argument (any callable
 ``progress(total=, unit=, desc=)`` returning such an object); everything in tpjb that shows
@@ -37,8 +39,9 @@ class Progress:
     """Progress of one run of `total` steps (module docstring)."""
 
     def __init__(self, total: int, desc: str = "", unit: str = "it", stream=None,
-                 min_interval: float = 30.0):
+                 min_interval: float = 30.0, closing_line: bool = True):
         self.total = int(total)
+        self.closing_line = bool(closing_line)
         self.desc = desc
         self.unit = unit
         self.stream = sys.stderr if stream is None else stream
@@ -66,6 +69,13 @@ class Progress:
         if now - self._last_line >= self.min_interval and self.n < self.total:
             self._line(f"{self._count()} after {now - self._t0:.0f} s{self._tail()}")
 
+    def add(self, n: int = 1) -> None:
+        """Raise the total by `n` steps (work handed out after the display started)."""
+        self.total += n
+        if self._bar is not None:
+            self._bar.total = self.total
+            self._bar.refresh()
+
     def set_postfix_str(self, text: str) -> None:
         self.postfix = text
         if self._bar is not None:
@@ -85,6 +95,8 @@ class Progress:
         self.closed = True
         if self._bar is not None:
             self._bar.close()
+            return
+        if not self.closing_line:
             return
         outcome = "finished" if self.n >= self.total else "stopped"
         self._line(f"{self._count()} done in {time.perf_counter() - self._t0:.0f} s"
@@ -110,9 +122,9 @@ class Progress:
 
 
 def bar(total: int, desc: str = "", unit: str = "it", stream=None,
-        min_interval: float = 30.0) -> Progress:
+        min_interval: float = 30.0, closing_line: bool = True) -> Progress:
     """A `Progress` of `total` steps (module docstring)."""
-    return Progress(total, desc, unit, stream, min_interval)
+    return Progress(total, desc, unit, stream, min_interval, closing_line)
 
 
 def factory(stream=None, min_interval: float = 30.0):

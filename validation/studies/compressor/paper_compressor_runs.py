@@ -33,9 +33,12 @@ interrupted one is run again.
 `JobPool(folder, n_jobs, log)` (and `run_jobs(jobs, folder, n_jobs, log)`) runs jobs in a `ProcessPoolExecutor` with the 'spawn'
 context (no fork of a process that holds numba and BLAS thread pools) whose workers are spawned
 with OPENBLAS_NUM_THREADS = OMP_NUM_THREADS = MKL_NUM_THREADS = NUMBA_NUM_THREADS = 1 (one core
-each: the parallelism is across runs), in the calling process when n_jobs == 1; it writes one line
-per finished job to `log` and returns the results in the order the jobs were given, never in the
-order they finished.
+each: the parallelism is across runs), in the calling process when n_jobs == 1; it returns the
+results in the order the jobs were given, never in the order they finished. Its progress goes to
+`log` (default stderr) through `tpjb.validation.progress`: on a terminal a bar over the jobs (its
+total grows as jobs are submitted) with each finished job's line printed above it; in a log no
+bar and no carriage return, just one plain line per finished job,
+``paper-compressor [3/19] startup compressor_alternate 5 oz in: completed in 212 s``.
 """
 
 from __future__ import annotations
@@ -48,6 +51,7 @@ import json
 import math
 import os
 import sys
+import threading
 import time
 import traceback
 from dataclasses import dataclass
@@ -400,7 +404,9 @@ class JobPool:
     """Jobs run in `n_jobs` processes (module docstring), in this process when n_jobs == 1.
 
     `submit(job)` starts a job and returns its future; `gather(futures)` waits for them and
-    returns their results in the order given. One line per finished job goes to `log`."""
+    returns their results in the order given. Progress goes to `log` (module docstring): a bar
+    on a terminal, one line per finished job in a log. The finished-job callbacks of the process
+    pool run in its management thread, so the counts and the display are updated under a lock."""
 
     def __init__(self, folder, n_jobs: int | None = None, log=None):
         self.folder = folder
@@ -410,8 +416,14 @@ class JobPool:
         self.finished = 0
         self._pool = None
         self._env = None
+        self._bar = None
+        self._lock = threading.Lock()
 
     def __enter__(self):
+        from tpjb.validation.progress import bar
+
+        self._bar = bar(0, desc="paper-compressor", unit="jobs", stream=self.log,
+                        closing_line=False)
         if self.n_jobs > 1:
             import multiprocessing
             from concurrent.futures import ProcessPoolExecutor
@@ -429,16 +441,27 @@ class JobPool:
         finally:
             if self._env is not None:
                 self._env.__exit__(*exc)
+            if self._bar is not None:
+                self._bar.close()
         return False
 
     def _report(self, job, out, seconds: float) -> None:
-        self.finished += 1
-        print(_line(self.finished, self.submitted, job, out, seconds), file=self.log, flush=True)
+        with self._lock:
+            self.finished += 1
+            line = _line(self.finished, self.submitted, job, out, seconds)
+            if self._bar is None:           # used outside its `with`
+                print(line, file=self.log, flush=True)
+                return
+            self._bar.write(line)           # then the count: no interim line after a job's line
+            self._bar.update(1)
 
     def submit(self, job):
         from concurrent.futures import Future
 
-        self.submitted += 1
+        with self._lock:
+            self.submitted += 1
+            if self._bar is not None:
+                self._bar.add(1)
         if self._pool is None:
             fut = Future()
             out, sec = _run_job(job, self.folder)
