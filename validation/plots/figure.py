@@ -9,7 +9,7 @@ default), written atomically (a temporary file in the target folder, then `os.re
     pyplot() -> matplotlib.pyplot on the Agg backend (no display needed)
     new_figure(rows=1, cols=1, size=(8, 5)) -> (Figure, axes (rows, cols)): a figure outside pyplot
         with matplotlib's constrained layout
-    save(fig, path, dpi=110) -> str(path)
+    save(fig, path, dpi=110, metadata=None) -> str(path)
 """
 
 from __future__ import annotations
@@ -40,15 +40,16 @@ def new_figure(rows: int = 1, cols: int = 1, size=(8.0, 5.0)):
     return fig, fig.subplots(rows, cols, squeeze=False)
 
 
-def save(fig, path, dpi: int = 110) -> str:
+def save(fig, path, dpi: int = 110, metadata: dict | None = None) -> str:
     """Lay out `fig` (tight layout unless it has a layout engine of its own), write it atomically
-    to `path` in the format of the suffix (png when there is none), close it; returns str(path)."""
+    to `path` in the format of the suffix (png when there is none), close it; returns str(path).
+    `metadata` goes to matplotlib's savefig (e.g. {"Date": None}: no time stamp in an SVG)."""
     if fig.get_layout_engine() is None:
         fig.tight_layout()
     name = str(path)
     fmt = name.rsplit(".", 1)[-1].lower() if "." in name.rsplit("/", 1)[-1] else "png"
     buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=dpi)
+    fig.savefig(buf, format=fmt, dpi=dpi, metadata=metadata)
     write_atomic(path, buf.getvalue())
     pyplot().close(fig)
     return name
