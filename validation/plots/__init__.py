@@ -15,4 +15,5 @@ Every figure is written by `figure.save` (atomic: temporary file, then `os.repla
 | `backbone`     | study `backbone` (effective K, C vs orbit size; film / pivot split) |
 | `sensitivity`  | studies `pivot-sensitivity`, `cavitation-sensitivity`, `input-sensitivity` |
 | `paper_compressor` | study `paper-compressor` |
+| `readme_figure` | the README's figure of study `paper-compressor` (text SVG) |
 """

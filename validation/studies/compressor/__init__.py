@@ -11,5 +11,6 @@ paper's case study predicted blind.
 | `paper_compressor` | `paper-compressor`        | the paper's case study as one command: 12 startups, 3 steady runs, the linear line and the 1987 study of the three configurations, and the blind checks of the paper's statements |
 | `paper_compressor_runs` | (runs of `paper-compressor`) | run specifications, content keys, result files, reuse and resume, parallel processes |
 | `paper_compressor_results` | (results of `paper-compressor`) | typed per-run results read from the run files (speed response, steady orbit) |
+| `paper_compressor_readme` | (README figure of `paper-compressor`) | the README figure redrawn from a report folder's run files, nothing run: `python -m tpjb.validation.studies.compressor.paper_compressor_readme DIR` |
 | `paper_compressor_checks` | (checks of `paper-compressor`) | one rule per qualitative statement of the paper, with its verdict and numbers |
 """

@@ -66,6 +66,7 @@ KINDS = ("startup", "steady")
 OUTCOMES = ("completed", "stopped", "error")
 SINGLE_THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
                            "NUMBA_NUM_THREADS")
+LINE_LIMIT = 300          # characters of a finished job's progress line
 # packages whose source decides what a run computes (module docstring: the code version)
 _RUN_CODE = ("tpjb.nonlinear", "tpjb.linear", "tpjb.reference", "tpjb.validation.pipeline")
 
@@ -388,8 +389,11 @@ def single_threaded_workers():
 
 
 def _line(done: int, total: int, job, out, seconds: float) -> str:
+    """The line of a finished job, at most LINE_LIMIT characters (a long stop reason is cut: the
+    whole text is in the run's file and the study's table)."""
     what = out.describe() if isinstance(out, RunOutcome) else f"done in {seconds:.0f} s"
-    return f"paper-compressor [{done}/{total}] {job.label()}: {what.splitlines()[0]}"
+    line = f"paper-compressor [{done}/{total}] {job.label()}: {what.splitlines()[0]}"
+    return line if len(line) <= LINE_LIMIT else line[:LINE_LIMIT - 3] + "..."
 
 
 def default_jobs() -> int:
