@@ -96,3 +96,56 @@ def test_is_terminal_is_false_for_streams_without_a_terminal():
     closed.close()
     assert not progress.is_terminal(closed)
     assert not progress.is_terminal(object())
+
+
+def test_a_display_over_work_handed_out_while_it_runs():
+    """`add` raises the total as work is handed out; with closing_line=False a log holds only the
+    caller's lines: a line written just before an update leaves no interim line (the interval
+    counts from the last line written)."""
+    log = io.StringIO()
+    bar = progress.bar(0, desc="pool", unit="jobs", stream=log, closing_line=False)
+    bar.add(2)
+    for name in ("a", "b"):
+        bar.write(f"job {name} done")
+        bar.update(1)
+    bar.add(1)
+    bar.write("job c done")
+    bar.update(1)
+    bar.close()
+    assert (bar.n, bar.total) == (3, 3)
+    assert log.getvalue().splitlines() == ["job a done", "job b done", "job c done"]
+    tty = Terminal()
+    with progress.bar(0, desc="pool", unit="jobs", stream=tty) as bar:
+        bar.add(2)
+        bar.update(1)
+    assert "0/2 [" in tty.getvalue() and "\r" in tty.getvalue()      # the raised total redrawn
+
+
+class _Job:
+    """A job of the paper-compressor pool's interface: label() and execute(folder)."""
+
+    def __init__(self, name):
+        self.name = name
+
+    def label(self):
+        return self.name
+
+    def execute(self, folder):
+        return f"{self.name} in {folder}"
+
+
+def test_the_paper_compressor_pool_draws_through_this_module():
+    from tpjb.validation.studies.compressor.paper_compressor_runs import run_jobs
+
+    log = io.StringIO()
+    assert run_jobs([_Job("first"), _Job("second")], "F", n_jobs=1, log=log) == [
+        "first in F", "second in F"]
+    lines = log.getvalue().splitlines()
+    assert "\r" not in log.getvalue() and len(lines) == 2
+    assert lines[0].startswith("paper-compressor [1/1] first: done in ")
+    assert lines[1].startswith("paper-compressor [2/2] second: done in ")   # in-process: one at a time
+    tty = Terminal()
+    run_jobs([_Job("first"), _Job("second")], "F", n_jobs=1, log=tty)
+    text = tty.getvalue()
+    assert "paper-compressor [2/2] second: done in " in text and "\r" in text
+    assert "/2 [" in text                                        # the bar over the jobs
