@@ -13,7 +13,8 @@ A job is one of
 
 Result files (one per RunSpec, `<folder>/<kind>_<case>_<amount>ozin.npz`, `MachineResult.save`:
 written atomically) carry `metadata["paper_compressor"]` = {key, parameters, code, case_files,
-outcome ("completed" | "stopped"), reason, wall_s}. The key is the sha256 of
+outcome ("completed" | "stopped"), reason}; the run's wall time is in the file's timing sidecar
+(`tpjb.nonlinear.results.timing_path`, key "study_wall_s"). The key is the sha256 of
 
 * the text of every file the case is read from (the case file, the files it extends, its bearing
   file and the files that one extends),
@@ -60,6 +61,7 @@ from pathlib import Path
 import numpy as np
 
 from tpjb.nonlinear.errors import InputError, SimulationError
+from tpjb.nonlinear.results import read_timing
 from tpjb.reference.units import OZ_IN
 
 KINDS = ("startup", "steady")
@@ -237,7 +239,7 @@ def execute_run(spec: RunSpec, folder) -> RunOutcome:
     rec = stored_record(path) if path.is_file() else None
     if rec is not None and rec.get("key") == key:
         return RunOutcome(spec, str(path), rec["outcome"], rec.get("reason", ""), True,
-                          float(rec.get("wall_s", math.nan)))
+                          float(read_timing(path).get("study_wall_s", math.nan)))
     ckpt = folder / f"{spec.stem()}.checkpoint-{key[:12]}.npz"
     for old in folder.glob(f"{spec.stem()}.checkpoint-*.npz"):
         if old != ckpt:
@@ -265,7 +267,10 @@ def execute_run(spec: RunSpec, folder) -> RunOutcome:
     result.metadata["paper_compressor"] = {
         "key": key, "parameters": spec.parameters(), "code": code_version(),
         "case_files": {f: _sha256_files([f]) for f in case_files(spec.config)},
-        "outcome": status, "reason": reason, "wall_s": wall}
+        "outcome": status, "reason": reason}
+    # the wall time is not a result: it goes to the file's timing sidecar, so that the same run
+    # gives the same file
+    result.timing = {**result.timing, "study_wall_s": wall}
     result.save(path)
     if ckpt.is_file():
         ckpt.unlink()
