@@ -16,8 +16,10 @@ Determinism. A record depends only on (design, case, code): every task computes 
 inside itself (the stage functions), results are keyed by design id and returned sorted by it,
 never in completion order, and the BLAS / OpenMP libraries run one thread per process
 (OPENBLAS_NUM_THREADS = OMP_NUM_THREADS = MKL_NUM_THREADS = 1 in the environment the local pool's
-processes start with; `distributed`'s nanny sets the same variables before it starts a worker,
-its `distributed.nanny.pre-spawn-environ` default). Multi-threaded BLAS may sum in a different order
+processes start with; `distributed`'s nanny sets the same variables before it starts a worker, its
+`distributed.nanny.pre-spawn-environ` default -- but a variable already in the nanny's own
+environment wins over that default, so `local_cluster` creates its cluster with the single-thread
+values set in this process). Multi-threaded BLAS may sum in a different order
 from run to run; one thread in every worker makes the local and cluster tables equal bit for bit
 (tested with a 2-worker LocalCluster).
 
@@ -101,6 +103,19 @@ def local_pool(jobs: int):
             yield pool
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+def local_cluster(n_workers: int, **kwargs):
+    """A `distributed.LocalCluster` of `n_workers` single-threaded worker processes (kwargs to
+    LocalCluster). Its nannies run in this process and take their pre-spawn environment from this
+    process's variables where it has them, ahead of their default of one BLAS thread: a caller's
+    OPENBLAS_NUM_THREADS=2 would reach the workers. So the cluster is created (its workers started)
+    with SINGLE_THREAD_ENV set here, and given it as the workers' environment as well."""
+    from distributed import LocalCluster
+
+    with _environment(SINGLE_THREAD_ENV):
+        return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
+                            env=dict(SINGLE_THREAD_ENV), **kwargs)
 
 
 def warm_up() -> str:

@@ -161,13 +161,9 @@ def main_effects(space, rows) -> list[dict]:
 
 
 def _local_cluster():
-    from distributed import LocalCluster
+    from tpjb.validation.sweep.engine import local_cluster
 
-    from tpjb.validation.sweep.engine import SINGLE_THREAD_ENV
-
-    return LocalCluster(n_workers=JOBS, threads_per_worker=1, processes=True,
-                        dashboard_address=None, env=dict(SINGLE_THREAD_ENV),
-                        silence_logs=logging.ERROR)
+    return local_cluster(JOBS, dashboard_address=None, silence_logs=logging.ERROR)
 
 
 def _run_both(space, stages, always):
