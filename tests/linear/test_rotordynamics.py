@@ -1,5 +1,6 @@
 """Linear rotordynamics: undamped modes, critical-speed map, damped eigenvalues and whirl."""
 
+import dataclasses
 import json
 import math
 
@@ -14,8 +15,10 @@ from tpjb.nonlinear.rotor import (BearingSupport, Casing, CasingSupport, Disk, H
 from tpjb.reference.analytic_rotor import timoshenko_pinned
 
 # shaft 1e5 x stiffer than steel: a "rigid" rotor. Its compliance is ~2e-6 of the bearings' (1e7 N/m),
-# and eigen-solver round-off grows with the stiffness ratio (~eps lambda_max / lambda ~ 1e-7): the
-# rigid-body formulas below hold to ~2e-6, hence the 1e-5 tolerances.
+# and eigen-solver round-off grows with the stiffness ratio: the worst case n eps lambda_max / lambda
+# is ~8e-5 for the undamped modes (`rigid_error_bound` computes both terms; the undamped checks use
+# it). The damped (first-order form) checks keep 1e-5: measured errors 1e-6 ... 2e-6 (margin 5-25),
+# a bound for the non-symmetric solver would need each eigenvalue's condition number.
 RIGID = Material(youngs_modulus=2.07e16)
 
 
@@ -23,6 +26,29 @@ def rigid_rotor_machine(k=1e7, c=0.0, n=10, length=1.0, d=0.1):
     rotor = Rotor("rigid", tuple(ShaftElement(length / n, d, material=RIGID) for _ in range(n)))
     b = tuple(BearingSupport(name, s, stiffness=(k, k), damping=(c, c)) for name, s in (("a", 0), ("b", n)))
     return Machine("rigid", rotor, b)
+
+
+def rigid_error_bound(m: Machine) -> tuple[float, float]:
+    """(physics, roundoff) bounds on the relative error of the rigid-rotor formulas for the modes of
+    `m` (a uniform RIGID shaft on two springs k at its ends).
+
+    physics: the springs act in series with the shaft; an inertial load spread along the shaft bends
+    its middle relative to its ends by no more than the same total load at mid-span does (Euler-
+    Bernoulli L^3 / (48 E I) plus Timoshenko shear L / (4 kappa G A)), so with c = k (L^3 / (48 E I)
+    + L / (4 kappa G A)) the 2-spring stiffness 2k falls to no less than 2k / (1 + 2c): omega^2 is
+    off by at most 2c, omega by c. roundoff: a backward-stable symmetric eigen-solver moves each
+    eigenvalue by at most p(n) eps lambda_max (Weyl), p(n) = n: relative n eps lambda_max /
+    lambda_min on the smallest flexible-free one (bounce), half that on omega. Returns (c, r) with
+    r = n eps lambda_max / lambda_min; omega bound c + r / 2, omega^2 bound 2 c + r."""
+    e = m.rotor.elements[0]
+    mat = e.material
+    L = sum(el.length for el in m.rotor.elements)
+    sp = section_properties(e)
+    k = m.bearings[0].stiffness[0]
+    kappa = shear_coefficient(e.outer_diameter, e.inner_diameter, mat.poisson)
+    c = k * (L**3 / (48 * mat.youngs_modulus * sp["inertia"]) + L / (4 * kappa * mat.shear_modulus * sp["area"]))
+    lam = undamped_modes(m).frequencies ** 2
+    return c, lam.size * np.finfo(float).eps * lam.max() / lam.min()
 
 
 def rigid_pitch_inertia(m: Machine) -> float:
@@ -47,8 +73,9 @@ def test_rigid_rotor_bounce_and_pitch():
     m = rigid_rotor_machine()
     res = undamped_modes(m, n_modes=4)
     mass = rotor_mass(m.rotor)
+    c, r = rigid_error_bound(m)
     np.testing.assert_allclose(res.criticals(0), [math.sqrt(2e7 / mass), math.sqrt(2e7 * 0.25 / rigid_pitch_inertia(m))],
-                               rtol=1e-5)
+                               rtol=c + r / 2)
     assert list(res.plane) == [0, 1, 0, 1]
 
     full = undamped_modes(m)
@@ -102,7 +129,9 @@ def test_per_bearing_stiffness_by_name():
     np.testing.assert_allclose(a, b, rtol=1e-14)
     # sum of the two squared frequencies of a 2-DOF rigid rotor = trace(M^-1 K): (k1+k2)/m + (k1+k2)(L/2)^2/I
     mass, It = rotor_mass(m.rotor), rigid_pitch_inertia(m)
-    assert np.sum(a**2) == pytest.approx(5e7 / mass + 5e7 * 0.25 / It, rel=1e-5)
+    c, r = rigid_error_bound(dataclasses.replace(m, bearings=tuple(
+        dataclasses.replace(b, stiffness=(4e7, 4e7)) for b in m.bearings)))   # the stiffer spring's c
+    assert np.sum(a**2) == pytest.approx(5e7 / mass + 5e7 * 0.25 / It, rel=2 * c + r)
     with pytest.raises(InputError):
         undamped_modes(m, {"a": 1e7})
 

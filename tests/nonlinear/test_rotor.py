@@ -136,7 +136,12 @@ def test_modal_damping_matrix_is_diagonal_in_the_modes():
 
 def test_unbalance_force_is_minus_mass_times_acceleration():
     """F = -m a of the unbalance mass on e (cos phi, sin phi), phi = phi0 + W t + a t^2 / 2,
-    differentiated numerically (central differences, h = 1e-5 s: error ~ h^2 W^4 e ~ 1e-6 relative)."""
+    differentiated numerically by central differences, h = 1e-5 s. Error bound of the difference
+    (e = 1 m): truncation h^2 / 12 times the largest fourth derivative of e^{i phi}, which is
+    (w^4 - 3 a^2 - 6 i a w^2) e^{i phi} (w = phi' = W + a t, phi'' = a), plus roundoff 4 eps / h^2 of
+    the three samples. The mean-value form of the remainder holds per component (each with its own
+    intermediate time), hence sqrt(2) on the vector norm; checked on the vector (a component near a
+    zero of cos or sin has no relative accuracy)."""
     ub = [Unbalance(2, 0.01, 0.3)]
     W, alpha, t = 300.0, 50.0, 0.013
     phi = lambda s: W * s + 0.5 * alpha * s**2  # noqa: E731
@@ -144,7 +149,9 @@ def test_unbalance_force_is_minus_mass_times_acceleration():
     h = 1e-5
     acc = (pos(t + h) - 2 * pos(t) + pos(t - h)) / h**2
     f = unbalance_force(ub, 4, W + alpha * t, phi(t), alpha)
-    np.testing.assert_allclose(f[8:10], -0.01 * acc, rtol=1e-6)
+    w, eps = W + alpha * t, np.finfo(float).eps
+    bound = math.sqrt(2) * (h**2 / 12 * (w**4 + 6 * alpha * w**2 + 3 * alpha**2) + 4 * eps / h**2)
+    assert np.linalg.norm(f[8:10] + 0.01 * acc) <= 0.01 * bound + 8 * eps * np.linalg.norm(f[8:10])
     assert np.count_nonzero(f) == 2
 
 
