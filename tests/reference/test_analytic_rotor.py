@@ -58,8 +58,14 @@ def test_overhung_whirl_limits():
     W = 1e6
     fwd, bwd = ar.overhung_whirl(K, m, Id, Ip, W)
     assert fwd[-1] == pytest.approx(Ip * W / Id, rel=1e-3)
-    # and the lower forward root to the translation with the tilt locked: sqrt(k_rr / m)
-    assert fwd[0] == pytest.approx(math.sqrt(K[0, 0] / m), rel=1e-3)
+    # and the lower forward root to the translation with the tilt locked, w0 = sqrt(k_rr / m). It
+    # solves k_rr - m w^2 = k_rt^2 / (k_tt - Id w^2 + Ip W w) exactly, so w / w0 = sqrt(1 - 2 d) with
+    # d = k_rt^2 / (2 k_rr (k_tt - Id w^2 + Ip W w)): w / w0 - 1 = -d1 with d1 = d(w0), up to
+    # d^2 / 2 from the root and d^2 from d's own w-dependence (1.5 d1^2; 3 d1^2 allowed).
+    # Here d1 = 8.8e-4: the plain limit is NOT within 1e-3 by a bound, only by 12 %.
+    w0 = math.sqrt(K[0, 0] / m)
+    d1 = K[0, 1] ** 2 / (2 * K[0, 0] * (K[1, 1] - Id * w0**2 + Ip * W * w0))
+    assert abs(fwd[0] / w0 - 1 + d1) <= 3 * d1**2
 
 
 def test_jeffcott_resonance_and_high_speed_limits():
