@@ -99,6 +99,16 @@ def test_quick_study_reports_every_item_for_both_readings():
 
     r = run(quick=True)
     assert r.passed, r.message
+    # the judged checks with their expected values written here: the case files are the record
+    # (no input differs, counts 0) and the committed fit does not worsen J (gain min(0, J_p - J_c) = 0)
+    assert set(r.tolerances) == {"frozen_mismatches", "prior_frozen_mismatches", "objective_gain"}
+    assert r.metrics["frozen_mismatches"] == 0.0 and r.metrics["prior_frozen_mismatches"] == 0.0
+    assert r.metrics["objective_gain"] == 0.0
+    # and J is the sum of the squared normalised residuals the study reports, an item that could
+    # not be computed (NaN) counting 10^2 (a sum of 13 squares: rounding ~13 eps, checked at 1e-12)
+    res = [r.metrics[f"residual_{e.key}"] for e in EVIDENCE]
+    assert r.metrics["objective_calibrated"] == pytest.approx(
+        sum(100.0 if math.isnan(v) else v * v for v in res), rel=1e-12)
     assert [row.item.split(" ")[0] for row in r.calibration] == [e.key for e in EVIDENCE]
     items = {row["item"]: row for row in r.table if row["part"] == "items"}
     for row in r.calibration:

@@ -13,11 +13,41 @@ def result():
     return study.run_study("coeff-frequency", quick=True)
 
 
-def test_quick_study_passes_with_its_checks(result):
+def _nonlinear_bound(result):
+    """Bound on max|Z_td - Z_r| / max|Z_r| of an orbit of amplitude A = 0.01 C_b, computed here: a
+    film force varying like h^-n near the minimum film h_min gains, from the cubic Taylor term of a
+    harmonic excitation, (1/8)(n+1)(n+2)(A/h_min)^2 in its first harmonic; n = 3 (Reynolds squeeze
+    ~ h^-3) gives 2.5 (A/h_min)^2, allowed 10 (A/h_min)^2 (a factor 4 for the mean and second
+    harmonic response at the same order), h_min of each pivot's own equilibrium."""
+    from tpjb.reference import cases
+
+    c_b = cases.load("table1_bearing").bearing().set_clearance
+    h_min = {r["pivot"]: r["min_film"] for r in result.table if r["part"] == "zero-crossing"}
+
+    def bound(key):
+        tag = key.split("_")[1]
+        return 10.0 * (0.01 * c_b / h_min[tag]) ** 2
+    return bound
+
+
+def test_quick_study_passes_with_its_checks(result, meets_pinned):
     assert result.passed, result.message
-    assert set(result.tolerances) <= set(result.metrics)
-    for k, tol in result.tolerances.items():
-        assert abs(result.metrics[k] - result.targets.get(k, 0.0)) <= tol, k
+    meets_pinned(result, {
+        # time-domain identification with the nonlinear pads vs the reduced impedance
+        "td_*_z_err": (0.0, _nonlinear_bound(result)),
+        # settled to e^-12 ~ 6e-6 of the start transient: the first harmonic of the last period
+        # vs the one before, 3e-5
+        "td_*_periodicity": (0.0, 3e-5),
+        # the error is O(A^2): halving A divides it by 4 (order 2), the O(A^4) term and the
+        # integration floor shift the order by < 0.3
+        "td_*_order": (2.0, 0.3),
+        # the sign of the identified direct damping and of the work per cycle is that of the
+        # linear model (count 0)
+        "td_*_sign_mismatches": (0.0, 0.0),
+        # series identity of C(0) (pads in series with their pivots, exact for the reduction):
+        # both sides central differences of the same film, ~1e-7 apart: 1e-5
+        "*_series_c0": (0.0, 1e-5),
+    })
     # the brief's minimum: >= 4 whirl ratios for the default and the rigid pivot, an order check
     for tag in ("default", "rigid"):
         judged = [k for k in result.tolerances if k.startswith(f"td_{tag}_r") and k.endswith("_z_err")]

@@ -9,11 +9,45 @@ from tpjb.reference.units import LBF
 from tpjb.validation import registry as study
 
 
-def _judged(r):
-    """Every tolerance belongs to a metric and the metric meets it (the study's own rule)."""
-    assert set(r.tolerances) <= set(r.metrics)
-    for k, tol in r.tolerances.items():
-        assert abs(r.metrics[k] - r.targets.get(k, 0.0)) <= tol, k
+# Expected value and bound of every judged metric, written here (the studies' docstrings derive the
+# same), so that a study whose tolerance or target drifts fails.
+PINNED = {
+    "pivot-sensitivity": {
+        # a stiffer pivot gives a stiffer series spring at zero frequency: d kappa / d k_p =
+        # (k_f / (k_f + k_p))^2 > 0, so no ordering violation (count 0)
+        "*_k0xx_order_violations": (0.0, 0.0), "*_k0yy_order_violations": (0.0, 0.0),
+        # series-spring identity Z_r = sum_k Z_f,k k_p,k / (Z_f,k + k_p,k) e_r e_r^T (exact for
+        # massless pads); both sides are O(h^2) central differences of the same film (h = 1e-4
+        # C_b, ~1e-7 apart): 1e-5
+        "*_series_static": (0.0, 1e-5), "*_series_sync": (0.0, 1e-5),
+        # Z = Z_f - Z_f^2 / k_p + O(k_p^-2): first-order approach to the rigid pivot (order 1 +-
+        # 0.1 between k_p = 1e12 and 1e13 N/m) with an O(1) constant (0 ... 5)
+        "*_rigid_limit_order": (1.0, 0.1), "*_rigid_limit_ratio": (2.5, 2.5)},
+    "cavitation-sensitivity": {
+        # LCP comparison principle: lowering p_cav lowers the pressure pointwise (monotone) and by
+        # at most the change of p_cav (Lipschitz), with nested cavitated sets; roundoff 1e-9
+        "*_pressure_monotone_violation": (0.0, 1e-9), "*_pressure_lipschitz_violation": (0.0, 1e-9),
+        "*_cavitated_set_not_nested": (0.0, 0.0), "*_loaded_pads_cavitated_cells": (0.0, 0.0),
+        # forces are sums of the pressures: the same signs, to force roundoff 1e-12 of the load
+        "*_pad_load_increase": (0.0, 1e-12), "*_capacity_decrease": (0.0, 1e-12),
+        "*_no_cavitation_limit_film": (0.0, 1e-12),
+        # force change over p_cav change in [0, 1] (+ roundoff): target 0.5, half-width 0.5
+        "*_force_lipschitz_ratio": (0.5, 0.5 + 1e-9),
+        # a p_cav below every film pressure is the no-cavitation film: equilibria solved to 1e-9
+        # of the load, compared to 1e-6
+        "*_no_cavitation_limit_equilibrium": (0.0, 1e-6)},
+    "input-sensitivity": {
+        # exact similarity invariants of the film, pivot and pad equations: roundoff amplified by
+        # Newton and central differences, 1e-9 (a broken scaling is O(lam - 1))
+        "*_invariance_2": (0.0, 1e-9), "*_invariance_1p37": (0.0, 1e-9),
+        "clearance_similarity_invariance": (0.0, 1e-9),
+        # K(0), C(0) do not see pad thickness or density (no inertia at zero frequency): each
+        # equilibrium is converged to 1e-9 in its tilt and K, C carry ~1e-8 difference noise: 1e-6
+        "zero_frequency_thickness_invariance": (0.0, 1e-6),
+        # grid convergence 40 -> 80 cells (second order): 1 %, an order below the 5-30 % input
+        # uncertainties the study ranks
+        "cells_change_40_80": (0.0, 0.01)},
+}
 
 
 @pytest.fixture(scope="module")
@@ -31,9 +65,9 @@ def inputs():
     return study.run_study("input-sensitivity", quick=True)
 
 
-def test_pivot_sensitivity_passes_with_its_checks(pivot):
+def test_pivot_sensitivity_passes_with_its_checks(pivot, meets_pinned):
     assert pivot.passed, pivot.message
-    _judged(pivot)
+    meets_pinned(pivot, PINNED["pivot-sensitivity"])
     for key in ("table1_hertz_k0yy_order_violations", "table1_flexure_k0xx_order_violations",
                 "table1_series_static", "table1_series_sync", "table1_rigid_limit_order",
                 "table1_rigid_limit_ratio"):
@@ -54,9 +88,9 @@ def test_one_inch_sphere_deflects_about_1p3_mil_at_1000_lbf(pivot):
     assert a_1000 == pytest.approx(1.3, rel=0.1)
 
 
-def test_cavitation_sensitivity_passes_with_its_checks(cavitation):
+def test_cavitation_sensitivity_passes_with_its_checks(cavitation, meets_pinned):
     assert cavitation.passed, cavitation.message
-    _judged(cavitation)
+    meets_pinned(cavitation, PINNED["cavitation-sensitivity"])
     for state in ("static", "squeeze25"):
         for key in ("pressure_monotone_violation", "pressure_lipschitz_violation",
                     "cavitated_set_not_nested", "capacity_decrease", "no_cavitation_limit_film",
@@ -77,9 +111,9 @@ def test_suction_pulls_unloaded_pads_inward_during_whirl(cavitation):
     assert m["squeeze25_unloaded_pad_film_load_inf"] < m["squeeze25_unloaded_pad_film_load_1bar"]
 
 
-def test_input_sensitivity_passes_with_its_invariants(inputs):
+def test_input_sensitivity_passes_with_its_invariants(inputs, meets_pinned):
     assert inputs.passed, inputs.message
-    _judged(inputs)
+    meets_pinned(inputs, PINNED["input-sensitivity"])
     for key in ("speed_viscosity_invariance_2", "speed_viscosity_invariance_1p37",
                 "load_viscosity_invariance_2", "load_viscosity_invariance_1p37",
                 "clearance_similarity_invariance", "zero_frequency_thickness_invariance",

@@ -21,10 +21,26 @@ def result():
     return run_study("compressor-stability", quick=True)
 
 
-def test_quick_passes(result):
+# Expected value and bound of each judged check, written here (a drifting study tolerance fails):
+PINNED = {
+    # a different route, time integration of M q'' + C q' + K q = 0 by the trapezoidal rule at
+    # T/400: relative error in lambda (2 pi / 400)^2 / 12 = 2.1e-5, peak interpolation ~1e-6 T;
+    # frequency to 1e-4 (5x that), log dec (O(0.1 ... 1) here) to 0.002
+    "free_decay_logdec_abs": (0.0, 0.002), "free_decay_freq_rel": (0.0, 1e-4),
+    # the exact energy split sums to the log dec: eigenvector roundoff (~1e-10) times the
+    # cancellation of the bearings' opposite terms: 1e-6
+    "energy_split_residual": (0.0, 1e-6),
+    # energy method: work fed in per cycle > 0 exactly when the mode grows (count 0)
+    "harmonic_work_sign_mismatches": (0.0, 0.0),
+    # a rotor 1e4 x stiffer against a hand-built rigid rotor: flexible modes above 100 x the mode
+    # frequency leave a residual flexibility ~1e-4: 1e-3
+    "rigid_limit_rel": (0.0, 1e-3),
+}
+
+
+def test_quick_passes(result, meets_pinned):
     assert result.passed, result.message
-    for k, tol in result.tolerances.items():
-        assert abs(result.metrics[k]) <= tol, k
+    meets_pinned(result, PINNED)
 
 
 def test_sensitivity_table_has_the_variants(result):

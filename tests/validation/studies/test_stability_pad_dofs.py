@@ -13,10 +13,23 @@ def result():
     return run_study("stability-pad-dofs", quick=True)
 
 
-def test_quick_passes(result):
+# Expected value and bound of each judged check, written here (a drifting study tolerance fails):
+PINNED = {
+    # on rigid ground eliminating the pad DOFs of e^{lt} motion is exact: eigen-solver and
+    # Newton (1e-11) roundoff of the 504-state padded matrix, 1e-7 relative
+    "exact_rigid_max_rel": (0.0, 1e-7),
+    # with the casing the reduced route leaves out the pad inertia load on the moving housing:
+    # 10 pads of 0.6-1.1 kg against a 22,700 kg casing, a 1e-3 effect at most
+    "exact_casing_max_rel": (0.0, 1e-3),
+    # classical route = first-order in Re(l) correction; judged only where the predicted
+    # |delta l| / |l| <= 0.5 % on lightly damped modes: frequency 0.2 %, log dec 0.01
+    "classical_freq_rel": (0.0, 2e-3), "classical_logdec_abs": (0.0, 0.01),
+}
+
+
+def test_quick_passes(result, meets_pinned):
     assert result.passed, result.message
-    for k, tol in result.tolerances.items():
-        assert abs(result.metrics[k]) <= tol, k
+    meets_pinned(result, PINNED)
 
 
 def test_first_modes_reported_by_every_route(result):

@@ -15,15 +15,57 @@ def quick(name):
     return run_study(name, quick=True)
 
 
-@pytest.mark.parametrize("name", ["step-convergence", "solve-ivp-crosscheck", "table1-orbits",
-                                  "linear-vs-nonlinear", "startup-vs-linear",
-                                  "compressor-suction"])
-def test_quick_study_passes(name):
+# Expected value and bound of every judged metric, written here (module docstrings of the studies
+# derive the same numbers; a study whose tolerance or target drifts fails against these).
+PINNED = {
+    # halving the step (error target / 8 for the h^3 local error of Rosenbrock 2(3)) moves a
+    # converged orbit by O(err) ~ 1e-5; orbit sizes and pivot loads are reported to ~3 figures,
+    # so a converged result moves by < 0.5 %. Expected change 0.
+    "step-convergence": {"orbit_change_*": (0.0, 0.005), "halfpp_change_*": (0.0, 0.005),
+                         "pivot_change_*": (0.0, 0.005), "spike_change_*": (0.0, 0.005),
+                         # local error ~ h^3: a target / 8 halves the step, asymptotically
+                         # exactly; the controller's safety factors and rejected steps leave it
+                         # within a quarter of the factor 2
+                         "step_ratio_error_*": (0.0, 0.25)},
+    # a different route: scipy Radau IIA at rtol = atol = 1e-8 of the state scales (its own error
+    # orders of magnitude below 0.5 %) against the default-tolerance run, which the step study
+    # shows converged to ~1e-5 relative: expected difference 0, allowed 0.5 % (three figures)
+    "solve-ivp-crosscheck": {"journal_diff_*": (0.0, 0.005), "pivot_diff_*": (0.0, 0.005),
+                             "peak_pivot_diff_*": (0.0, 0.005), "hmin_diff_*": (0.0, 0.005)},
+    # periodicity: the run's own stop rule (1e-4 C_b per revolution); force balance: a
+    # conservation law (over a period the journal momentum returns, so the mean film force
+    # carries the static load; the rotating load averages to 0 over 360 phase-locked samples);
+    # monotonicity: a larger synchronous load gives a larger orbit (count 0)
+    "table1-orbits": {"periodicity_*": (0.0, 1e-4), "force_balance_*": (0.0, 1e-3),
+                      "monotonic_error": (0.0, 0.0)},
+    # a different route (linear frequency response): a 2 % C_b orbit has a nonlinear part of
+    # ~1 % (the onset sweep puts 5 % at ~10 % C_b): amplitude 2 %, phase 2 deg; mean position
+    # shifted by the pad weight (~3e-4 C_b) and the rectified film force (~4e-4 C_b): 1 % C_b;
+    # python-control vs the direct complex solve: roundoff, 1e-9
+    "linear-vs-nonlinear": {"*amp_err_max": (0.0, 0.02), "*phase_err_max_deg": (0.0, 2.0),
+                            "*mean_err_max": (0.0, 0.01), "ss_vs_direct": (0.0, 1e-9)},
+    # the ramp's lag is first order in the rate (adiabatic expansion): order 1, +-0.3 for the
+    # second-order term at alpha / (zeta omega)^2 ~ 0.3; Richardson extrapolation to zero rate
+    # against the linear response: modal truncation (1 %) + amplitude nonlinearity (0.2 %) +
+    # O(alpha^2): 2 %
+    "startup-vs-linear": {"rate_order": (1.0, 0.3), "err_extrapolated": (0.0, 0.02)},
+    # transient Jacobian vs the linear pad-DOF eigenvalue (modal truncation at 80 x speed holds the
+    # journal response to 1 %; finite-difference steps ~1e-4): sigma 1 %, omega 0.5 %; the small
+    # orbit against the linear response as in linear-vs-nonlinear
+    "compressor-suction": {"jacobian_vs_linear_*sigma_rel_*": (0.0, 0.01),
+                           "jacobian_vs_linear_*omega_rel_*": (0.0, 0.005),
+                           "suction_amp_err_max": (0.0, 0.02),
+                           "suction_phase_err_max_deg": (0.0, 2.0),
+                           "suction_mean_err_max": (0.0, 0.01)},
+}
+
+
+@pytest.mark.parametrize("name", sorted(PINNED))
+def test_quick_study_passes(name, meets_pinned):
     assert name in available()
     r = quick(name)
     assert r.passed, r.message
-    for k, tol in r.tolerances.items():
-        assert abs(r.metrics[k] - r.targets.get(k, 0.0)) <= tol, k
+    meets_pinned(r, PINNED[name])
     assert r.table, "the study reports its table"
 
 
