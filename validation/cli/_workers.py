@@ -50,11 +50,9 @@ def pool(jobs: int):
     process (module docstring); shut down (pending work cancelled) on leaving."""
     from concurrent.futures import ProcessPoolExecutor
 
-    from tpjb.validation.sweep.engine import SINGLE_THREAD_ENV
+    from tpjb.validation.sweep.engine import SINGLE_THREAD_ENV, environment
 
-    saved = {k: os.environ.get(k) for k in SINGLE_THREAD_ENV}
-    os.environ.update(SINGLE_THREAD_ENV)     # inherited by the spawned interpreters at start
-    try:
+    with environment(SINGLE_THREAD_ENV):     # inherited by the spawned interpreters at start
         executor = ProcessPoolExecutor(max_workers=max(1, int(jobs)),
                                        mp_context=multiprocessing.get_context("spawn"),
                                        initializer=_start_worker,
@@ -63,9 +61,3 @@ def pool(jobs: int):
             yield executor
         finally:
             executor.shutdown(wait=True, cancel_futures=True)
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v

@@ -77,7 +77,7 @@ def _pin_threads() -> None:
 
 
 @contextlib.contextmanager
-def _environment(values: dict):
+def environment(values: dict):
     """os.environ with `values` set inside the block (child processes started there inherit it)."""
     old = {k: os.environ.get(k) for k in values}
     os.environ.update(values)
@@ -96,7 +96,7 @@ def local_pool(jobs: int):
     """A spawn-started ProcessPoolExecutor of `jobs` single-threaded worker processes."""
     from concurrent.futures import ProcessPoolExecutor
 
-    with _environment(SINGLE_THREAD_ENV):
+    with environment(SINGLE_THREAD_ENV):
         pool = ProcessPoolExecutor(max_workers=max(1, int(jobs)), initializer=_pin_threads,
                                    mp_context=multiprocessing.get_context("spawn"))
         try:
@@ -113,7 +113,7 @@ def local_cluster(n_workers: int, **kwargs):
     with SINGLE_THREAD_ENV set here, and given it as the workers' environment as well."""
     from distributed import LocalCluster
 
-    with _environment(SINGLE_THREAD_ENV):
+    with environment(SINGLE_THREAD_ENV):
         return LocalCluster(n_workers=n_workers, threads_per_worker=1, processes=True,
                             env=dict(SINGLE_THREAD_ENV), **kwargs)
 

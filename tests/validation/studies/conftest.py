@@ -1,10 +1,15 @@
-"""The study tests' check of a study's judged metrics against expected values and bounds written in
+"""Shared by the study tests: `case_copy` (a short-ramp copy of the alternate machine case) and the
+check of a study's judged metrics against expected values and bounds written in
 the test, not taken from the study's own `tolerances` and `targets` (which could drift with it)."""
 
 import fnmatch
 import math
+import shutil
+from pathlib import Path
 
 import pytest
+
+CASES = Path(__file__).resolve().parents[3] / "reference" / "cases"
 
 
 def _meets_pinned(result, pinned):
@@ -32,3 +37,24 @@ def _meets_pinned(result, pinned):
 @pytest.fixture
 def meets_pinned():
     return _meets_pinned
+
+
+def _short_alternate_case(folder: Path) -> Path:
+    """The alternate machine case and its bearing file, copied into `folder`, with the startup
+    range cut to 3150-3400 rpm around the linear critical (about 3270 rpm): a short ramp."""
+    folder.mkdir(parents=True, exist_ok=True)
+    shutil.copy(CASES / "compressor_alternate_bearings.toml", folder)
+    text = (CASES / "compressor_alternate.toml").read_text()
+    for key, value in (("startup_start", "3150 rpm"), ("startup_end", "3400 rpm")):
+        start = text.index(f"{key} = {{ value = ")
+        end = text.index("}", start)
+        text = text[:start] + f'{key} = {{ value = "{value}", source = "test: a short ramp" ' \
+            + text[end:]
+    (folder / "compressor_alternate.toml").write_text(text)
+    return folder / "compressor_alternate.toml"
+
+
+@pytest.fixture(scope="session")
+def case_copy():
+    """case_copy(folder) -> path of the short-ramp alternate case written into folder."""
+    return _short_alternate_case

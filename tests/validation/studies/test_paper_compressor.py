@@ -8,7 +8,6 @@ main job's version, about 2 minutes on 2 cores)."""
 import io
 import json
 import math
-import shutil
 from pathlib import Path
 
 import numpy as np
@@ -25,27 +24,11 @@ from tpjb.validation.studies.compressor.paper_compressor_results import (
 from tpjb.validation.studies.compressor.paper_compressor_runs import (RunSpec, execute_run,
                                                                       stored_record)
 
-CASES = Path(__file__).resolve().parents[3] / "reference" / "cases"
 TINY = Settings(levels="ends", skip_time=0.3, steady_revolutions=3, steady_window=2,
                 study_1987=None, settle_time=0.5)
 
 
-def case_copy(folder: Path) -> Path:
-    """The alternate machine case and its bearing file, copied into `folder`, with the startup
-    range cut to 3150-3400 rpm around the linear critical (about 3270 rpm): a short ramp."""
-    folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(CASES / "compressor_alternate_bearings.toml", folder)
-    text = (CASES / "compressor_alternate.toml").read_text()
-    for key, value in (("startup_start", "3150 rpm"), ("startup_end", "3400 rpm")):
-        start = text.index(f"{key} = {{ value = ")
-        end = text.index("}", start)
-        text = text[:start] + f'{key} = {{ value = "{value}", source = "test: a short ramp" ' \
-            + text[end:]
-    (folder / "compressor_alternate.toml").write_text(text)
-    return folder / "compressor_alternate.toml"
-
-
-def test_tiny_study_writes_reuses_judges_and_draws(tmp_path):
+def test_tiny_study_writes_reuses_judges_and_draws(tmp_path, case_copy):
     case = str(case_copy(tmp_path / "case"))
     runs = tmp_path / "runs"
     log = io.StringIO()
@@ -94,7 +77,7 @@ def test_tiny_study_writes_reuses_judges_and_draws(tmp_path):
             b["impeller_peak_mil" if b["run"] == "startup" else "impeller_orbit_mil"]
 
 
-def test_a_stopped_run_keeps_its_partial_file_and_is_named(tmp_path, monkeypatch):
+def test_a_stopped_run_keeps_its_partial_file_and_is_named(tmp_path, monkeypatch, case_copy):
     """A SimulationError from the pipeline (here raised after two real revolutions, as a film
     contact would) is a stop: the partial result is written, reused, read up to the stop, named
     in the table with its reason, and the checks that need the run are not evaluable."""
@@ -129,7 +112,7 @@ def test_a_stopped_run_keeps_its_partial_file_and_is_named(tmp_path, monkeypatch
     assert c.verdict == "not evaluable" and "stopped after" in c.reason
 
 
-def test_the_content_key_follows_the_case_text_and_the_run_parameters(tmp_path):
+def test_the_content_key_follows_the_case_text_and_the_run_parameters(tmp_path, case_copy):
     case = case_copy(tmp_path / "case")
     spec = RunSpec("startup", str(case), 5 * OZ_IN, "impeller", start=3000 * RPM,
                    end=3300 * RPM, rate=300 * RPM)

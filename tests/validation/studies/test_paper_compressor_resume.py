@@ -24,7 +24,6 @@ import dataclasses
 import io
 import json
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -37,27 +36,11 @@ import pytest
 
 from tpjb.validation.studies.compressor.paper_compressor import Settings, paper_compressor
 
-CASES = Path(__file__).resolve().parents[3] / "reference" / "cases"
 TINY = Settings(levels="ends", skip_time=0.3, steady_revolutions=3, steady_window=2,
                 study_1987=None, settle_time=0.5)
 SINGLE_THREAD = {k: "1" for k in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS",
                                   "NUMBA_NUM_THREADS")}
 KILL_TIMEOUT_S = 900.0
-
-
-def case_copy(folder: Path) -> Path:
-    """The alternate machine case and its bearing file in `folder`, the startup range cut to
-    3150-3400 rpm around the linear critical (about 3270 rpm): a short ramp."""
-    folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(CASES / "compressor_alternate_bearings.toml", folder)
-    text = (CASES / "compressor_alternate.toml").read_text()
-    for key, value in (("startup_start", "3150 rpm"), ("startup_end", "3400 rpm")):
-        start = text.index(f"{key} = {{ value = ")
-        end = text.index("}", start)
-        text = text[:start] + f'{key} = {{ value = "{value}", source = "test: a short ramp" ' \
-            + text[end:]
-    (folder / "compressor_alternate.toml").write_text(text)
-    return folder / "compressor_alternate.toml"
 
 
 def _env() -> dict:
@@ -114,7 +97,7 @@ CHILD = textwrap.dedent("""
 
 
 @pytest.fixture(scope="module")
-def tiny_reference(tmp_path_factory):
+def tiny_reference(tmp_path_factory, case_copy):
     """(case path, run folder, StudyResult) of an uninterrupted tiny study."""
     root = tmp_path_factory.mktemp("tiny_reference")
     case = str(case_copy(root / "case"))

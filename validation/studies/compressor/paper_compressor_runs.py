@@ -381,16 +381,10 @@ def _run_job(job, folder):
 def single_threaded_workers():
     """The environment child processes are spawned with, set to one thread per BLAS / OpenMP /
     numba pool for the duration (restored afterwards)."""
-    saved = {k: os.environ.get(k) for k in SINGLE_THREAD_VARIABLES}
-    try:
-        os.environ.update({k: "1" for k in SINGLE_THREAD_VARIABLES})
+    from tpjb.validation.sweep.engine import environment
+
+    with environment({k: "1" for k in SINGLE_THREAD_VARIABLES}):
         yield
-    finally:
-        for k, v in saved.items():
-            if v is None:
-                os.environ.pop(k, None)
-            else:
-                os.environ[k] = v
 
 
 def _line(done: int, total: int, job, out, seconds: float) -> str:
