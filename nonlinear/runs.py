@@ -451,16 +451,12 @@ class MachineIntegrator(Integrator):
 
     def _control(self, t_end: float) -> np.ndarray:
         tol = self.tolerance
-        # the step cap follows the revolution of the moment (integrate._step_cap); CTL_H_MAX at the
-        # slowest speed of the run never binds below it
+        # the step cap follows the revolution of the moment (integrate._step_cap): no fixed cap
         from tpjb.nonlinear.machine_system import MP_ALPHA, MP_OMEGA0, MP_OMEGA1
 
         mp = self.system.mp
-        w_low = min(abs(mp[MP_OMEGA0]), abs(mp[MP_OMEGA1])) if mp[MP_ALPHA] != 0.0 \
-            else abs(mp[MP_OMEGA0])
-        h_cap = tol.h_max_fraction * 2 * math.pi / w_low if w_low > 0.0 else math.inf
-        return np.array([tol.rtol, h_cap, tol.h_min,
-                         self.dt_out, 0.0, 1e-13 * max(t_end, 1e-3), tol.h_max_fraction,
+        return np.array([tol.rtol, math.inf, tol.h_min, self.dt_out, 0.0,
+                         1e-13 * max(t_end, 1e-3), tol.h_max_fraction,
                          mp[MP_OMEGA0], mp[MP_ALPHA], mp[MP_OMEGA1]])
 
     def _metadata(self) -> dict:
