@@ -115,8 +115,9 @@ def contact_anatomy(path, machine, reason: str) -> ContactAnatomy | None:
         return None
     b = r.bearings.index(name)
     bearing = next(s.bearing for s in machine.bearings if s.name == name)
-    col = _pad_columns(r, b, k)
-    pads_all = r.state[:, _pad_columns(r, b, 0):_pad_columns(r, b, 0) + 4 * bearing.n_pads]
+    first = _pad_columns(r, b, 0)
+    col = first + 4 * k
+    pads_all = r.state[:, first:first + 4 * bearing.n_pads]
     xy = r.journal[:, 2 * b:2 * b + 2]
     v = np.zeros_like(xy)
     v[1:-1] = (xy[2:] - xy[:-2]) / (r.t[2:] - r.t[:-2])[:, None]

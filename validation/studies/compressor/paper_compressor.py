@@ -313,8 +313,9 @@ def _study_result(result: PaperCompressorResult, outcomes, study_1987, settings)
     passed, msg = check(metrics, tolerances)
     stopped = [o.spec.label() for o in outcomes if o.status == "stopped"]
     table = run_table(result, outcomes)
-    kinds = {k: n for k, n in contact_counts(table).items() if n}
-    for k, n in contact_counts(table).items():
+    counts = contact_counts(table)
+    kinds = {k: n for k, n in counts.items() if n}
+    for k, n in counts.items():
         metrics["stops_" + k.replace(",", "").replace(" ", "_").replace("-", "_")] = float(n)
     msg = (f"{msg}; paper statements: {verdicts.count('agrees')} agree, "
            f"{verdicts.count('disagrees')} disagree, {verdicts.count('not evaluable')} not "
