@@ -21,7 +21,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
 
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference.units import RPM
@@ -33,7 +32,8 @@ from tpjb.validation.studies.compressor.paper_compressor import (FULL, JUDGED_BE
 from tpjb.validation.studies.compressor.paper_compressor_results import (PaperCompressorResult,
                                                                          startup_curves)
 from tpjb.validation.studies.compressor.paper_compressor_runs import (LinearJob, LinearResponse,
-                                                                      RunOutcome, stored_record)
+                                                                      RunOutcome, load_linear,
+                                                                      stored_outcome, stored_record)
 
 FIGURE = Path(__file__).resolve().parents[2] / "docs" / "figures" / "paper_compressor_response.svg"
 
@@ -49,8 +49,7 @@ def _startup_outcome(spec, folder: Path) -> RunOutcome:
     if rec.get("parameters") != spec.parameters():
         raise InputError("run file", str(path), f"a run with the full study's parameters "
                          f"{json.dumps(spec.parameters(), sort_keys=True)}")
-    return RunOutcome(spec, str(path), rec["outcome"], rec.get("reason", ""), True,
-                      float(rec.get("wall_s", float("nan"))))
+    return stored_outcome(spec, path, rec)
 
 
 def _linear(config: str, station: str, speeds: tuple, cells, folder: Path) -> LinearResponse:
@@ -59,12 +58,9 @@ def _linear(config: str, station: str, speeds: tuple, cells, folder: Path) -> Li
     files = sorted(folder.glob(f"linear_{Path(config).stem}_*.npz"),
                    key=lambda p: p.stat().st_mtime_ns, reverse=True)
     for path in files:
-        with np.load(path, allow_pickle=False) as d:
-            meta = json.loads(str(d["metadata"]))
-            if meta.get("parameters") == want:
-                return LinearResponse(config, station, np.array(d["speeds"]),
-                                      tuple(meta["bearings"]), np.array(d["response"]),
-                                      np.array(d["load"]))
+        meta, stored = load_linear(path, config, station)
+        if meta.get("parameters") == want:
+            return stored
     raise InputError("linear file", str(folder / f"linear_{Path(config).stem}_*.npz"),
                      "the full study's linear response on its speed grid")
 

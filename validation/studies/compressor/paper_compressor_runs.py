@@ -228,6 +228,13 @@ def stored_record(path) -> dict | None:
         return None
 
 
+def stored_outcome(spec: RunSpec, path, rec: dict) -> RunOutcome:
+    """The RunOutcome of the run stored in `path` (its `stored_record` rec), marked reused, with
+    the wall time from the file's timing sidecar (nan without one)."""
+    return RunOutcome(spec, str(path), rec["outcome"], rec.get("reason", ""), True,
+                      float(read_timing(path).get("study_wall_s", math.nan)))
+
+
 def execute_run(spec: RunSpec, folder) -> RunOutcome:
     """Run `spec` (or reuse its file; module docstring) and write its result file."""
     from tpjb.validation.pipeline.machine_runs import startup_run, steady_run
@@ -238,8 +245,7 @@ def execute_run(spec: RunSpec, folder) -> RunOutcome:
     path = folder / f"{spec.stem()}.npz"
     rec = stored_record(path) if path.is_file() else None
     if rec is not None and rec.get("key") == key:
-        return RunOutcome(spec, str(path), rec["outcome"], rec.get("reason", ""), True,
-                          float(read_timing(path).get("study_wall_s", math.nan)))
+        return stored_outcome(spec, path, rec)
     ckpt = folder / f"{spec.stem()}.checkpoint-{key[:12]}.npz"
     for old in folder.glob(f"{spec.stem()}.checkpoint-*.npz"):
         if old != ckpt:
@@ -332,26 +338,34 @@ class LinearJob:
         content key (same case text, speeds, cells and code), else computed and written there."""
         if folder is None:
             return self.compute()
-        from tpjb.nonlinear.results import write_atomic
+        from tpjb.nonlinear.results import write_atomic, write_npz
 
         key = content_key(self.parameters(), case_files(self.config))
         path = Path(folder) / f"linear_{Path(self.config).stem}_{key[:12]}.npz"
         if path.is_file():
-            with np.load(path, allow_pickle=False) as d:
-                meta = json.loads(str(d["metadata"]))
-                if meta.get("key") == key:
-                    return LinearResponse(self.config, self.station, np.array(d["speeds"]),
-                                          tuple(meta["bearings"]), np.array(d["response"]),
-                                          np.array(d["load"]))
+            meta, stored = load_linear(path, self.config, self.station)
+            if meta.get("key") == key:
+                return stored
         out = self.compute()
         meta = {"key": key, "parameters": self.parameters(), "code": code_version(),
                 "bearings": list(out.bearings),
                 "units": {"speeds": "rad/s", "response": "m per kg m", "load": "N per kg m"}}
         Path(folder).mkdir(parents=True, exist_ok=True)
-        write_atomic(path, lambda fh: np.savez(fh, metadata=np.array(json.dumps(meta)),
-                                               speeds=out.speeds, response=out.response,
-                                               load=out.load))
+        # write_npz, not np.savez: fixed zip member dates, so the same job gives the same bytes
+        write_atomic(path, lambda fh: write_npz(fh, {"metadata": np.array(json.dumps(meta)),
+                                                     "speeds": out.speeds,
+                                                     "response": out.response,
+                                                     "load": out.load}))
         return out
+
+
+def load_linear(path, config: str, station: str) -> tuple[dict, LinearResponse]:
+    """(metadata, LinearResponse) of a linear job's file `path` (written by LinearJob.execute)."""
+    with np.load(path, allow_pickle=False) as d:
+        meta = json.loads(str(d["metadata"]))
+        return meta, LinearResponse(config, station, np.array(d["speeds"]),
+                                    tuple(meta["bearings"]), np.array(d["response"]),
+                                    np.array(d["load"]))
 
 
 @dataclass(frozen=True)
@@ -496,4 +510,4 @@ def run_jobs(jobs, folder, n_jobs: int | None = None, log=None) -> list:
 
 __all__ = ["RunSpec", "RunOutcome", "LinearJob", "LinearResponse", "Linear1987Job", "JobPool", "run_jobs",
            "execute_run", "content_key", "code_version", "case_files", "stored_record",
-           "default_jobs", "single_threaded_workers"]
+           "default_jobs", "single_threaded_workers", "stored_outcome", "load_linear"]
