@@ -364,3 +364,51 @@ def jump_frequency(duffing: Duffing, w_on: float, w_off: float, x_on, amplitude_
         else:
             b = m
     return (a, b) if a < b else (b, a)
+
+
+# ------------------------------------------------------------------------------------------------
+# a slow ramp of the forcing frequency through a fold (solve_ivp, no continuation)
+# ------------------------------------------------------------------------------------------------
+def ramp_amplitudes(duffing: Duffing, w0: float, w1: float, rate: float, x0,
+                    samples: int = 32, rtol: float = 1e-10,
+                    atol: float = 1e-12) -> tuple[np.ndarray, np.ndarray]:
+    """(frequency at each forcing cycle's start, peak |x| over the cycle) of a linear ramp of the
+    forcing frequency w(t) = w0 + s t, s = +-rate (towards w1), from the state x0 at t = 0.
+
+    The forcing is F cos(phi(t)) with phi(t) = w0 t + s t^2 / 2, so that phi' = w(t): the
+    instantaneous frequency sweeps linearly (the transient analogue of a speed ramp with the
+    unbalance phase locked to the shaft angle). Cycle k spans phi in [2 pi k, 2 pi (k + 1)]."""
+    if not (math.isfinite(rate) and rate > 0):
+        raise InputError("rate", rate, "a sweep rate > 0 (frequency per unit time)")
+    s = math.copysign(rate, w1 - w0)
+    t_end = (w1 - w0) / s
+    phi_end = w0 * t_end + 0.5 * s * t_end**2
+    cycles = int(phi_end / (2.0 * math.pi))
+    k = np.arange(cycles + 1) * 2.0 * math.pi
+    # phi(t) = 2 pi k: the root of s t^2 / 2 + w0 t - 2 pi k = 0 nearer zero
+    tk = 2.0 * k / (w0 + np.sqrt(w0 * w0 + 2.0 * s * k))
+    F, z, g = duffing.force, duffing.zeta, duffing.gamma
+
+    def fun(t, y):
+        return np.array([y[1], F * math.cos(w0 * t + 0.5 * s * t * t)
+                         - 2.0 * z * y[1] - y[0] - g * y[0]**3])
+
+    t_eval = np.concatenate([np.linspace(tk[i], tk[i + 1], samples, endpoint=False)
+                             for i in range(cycles)])
+    sol = solve_ivp(fun, (0.0, float(tk[-1])), np.asarray(x0, float), method="DOP853",
+                    rtol=rtol, atol=atol, t_eval=t_eval)
+    peaks = np.abs(sol.y[0]).reshape(cycles, samples).max(axis=1)
+    return w0 + s * tk[:-1], peaks
+
+
+def ramp_jump_frequency(w: np.ndarray, peaks: np.ndarray, level: float) -> float:
+    """The frequency of a ramp's jump: where the cycle peaks first cross `level` (between the two
+    branches' amplitudes at the fold), linearly interpolated between the two cycles; NaN when
+    they never cross."""
+    above = peaks > level
+    i = np.flatnonzero(above[1:] != above[:-1])
+    if i.size == 0:
+        return math.nan
+    i = int(i[0])
+    f = (level - peaks[i]) / (peaks[i + 1] - peaks[i])
+    return float(w[i] + f * (w[i + 1] - w[i]))

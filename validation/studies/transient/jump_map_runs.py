@@ -11,12 +11,16 @@ ramps of the hysteresis loop and their jumps.
         `drop` of the larger side from one revolution to the next that persists for three
         revolutions (the rule of `results.speed_response`, both ways)
 
+    fold_from_ramps(rates, jump_speeds) -> (fold estimate, error estimate)
+        the zero-rate limit of ramp jump speeds under the slow-passage law (below)
+
 A branch job writes `<folder>/<label>.npz` after every point (`pipeline.branch_runs`): an
 interrupted study resumes every branch where it stopped, and a finished one is read back.
 """
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import asdict, dataclass
 
@@ -181,3 +185,34 @@ def ramp(case: str, unbalance_ozin: float, start_rpm: float, end_rpm: float, rat
         r = exc.partial
     r.save(path)
     return r
+
+
+# The lag of a slow ramp's jump behind the fold it jumps at: a saddle-node passed at a slow rate r
+# is left only after a delay in the parameter of order r^(2/3) (the state must drift through the
+# fold's bottleneck, whose width and passage time scale as r^(1/3) and r^(-1/3): Haberman, SIAM J.
+# Appl. Math. 37 (1979) 69), plus the transit to the other branch, of order r. So
+# jump(r) = fold + c r^(2/3) + O(r), not a lag linear in r as on a smooth part of a branch.
+SLOW_PASSAGE_EXPONENT = 2.0 / 3.0
+
+
+def fold_from_ramps(rates, jump_speeds) -> tuple[float, float]:
+    """(fold, error): the zero-rate limit of ramp jump speeds at rates r_1 > r_2 > ... (halved or
+    not), eliminating the leading c r^(2/3) term between the two slowest ramps; error: the change
+    of that estimate from the pair before it (the size of the O(r) remainder left in it), NaN
+    with only two ramps. NaN fold when fewer than two jump speeds are finite."""
+    r = np.asarray(rates, dtype=float)
+    j = np.asarray(jump_speeds, dtype=float)
+    order = np.argsort(-r)
+    r, j = r[order], j[order]
+    ok = np.isfinite(j)
+    r, j = r[ok], j[ok]
+    if r.size < 2:
+        return math.nan, math.nan
+
+    def limit(a, b):                  # from (r_a, j_a), (r_b, j_b), r_a > r_b
+        q = (r[a] / r[b]) ** SLOW_PASSAGE_EXPONENT
+        return (q * j[b] - j[a]) / (q - 1.0)
+
+    est = limit(-2, -1)
+    err = abs(est - limit(-3, -2)) if r.size >= 3 else math.nan
+    return float(est), float(err)
