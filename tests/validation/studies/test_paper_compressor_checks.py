@@ -278,3 +278,64 @@ def test_steady_checks():
         assert v[name].verdict == "disagrees", v[name]
     c = v["alternate_steady_pivots_in_contact"]
     assert c.verdict == "not evaluable" and "stopped after 3 of 100 revolutions" in c.reason
+
+
+@pytest.fixture(scope="module")
+def folded_branch():
+    """A real branch with two folds (the Duffing reference, hardening, continued in frequency):
+    one fold where the parameter is a local maximum along the branch (a run-up jumps there), one
+    where it is a minimum (a run-down jumps there)."""
+    from tpjb.nonlinear.branch_results import BranchResult
+    from tpjb.nonlinear.continuation import Settings, continue_branch
+    from tpjb.reference.duffing import Duffing, DuffingFlow
+
+    d = Duffing(0.05, 0.1, 0.25)
+    c = continue_branch(DuffingFlow(d), d.linear_state(1.0), 1.0, 1.3,
+                        Settings(ds=0.05, ds_max=0.3, max_points=300, parameter_scale=0.1))
+    return BranchResult.from_continuation(c, {"parameter": "frequency"})
+
+
+def test_jumps_come_from_the_folds_of_a_branch_where_one_exists(tmp_path, folded_branch):
+    # ramps without a jump at every level; a branch at the original's highest level with one
+    # "max" fold: the check counts that fold (from the branch), the other levels from the ramps
+    runs = [startup(tmp_path, "compressor_original", u, 3300 * RPM) for u in LEVELS]
+    directions = sorted(f["direction"] for f in folded_branch.folds())
+    assert directions == ["max", "min"]
+    without = verdicts(study_result(runs))["original_jump_at_highest"]
+    assert without.verdict == "disagrees"
+    assert without.numbers["original_20ozin_jumps_from_branch"] == 0.0
+    r = study_result(runs)
+    r = PaperCompressorResult(**{**r.__dict__, "branches": {("compressor_original", LEVELS[-1]):
+                                                             folded_branch}})
+    c = verdicts(r)["original_jump_at_highest"]
+    assert c.verdict == "agrees", c
+    assert c.numbers["original_20ozin_jumps"] == 1.0
+    assert c.numbers["original_20ozin_jumps_from_branch"] == 1.0
+    assert c.numbers["original_5ozin_jumps_from_branch"] == 0.0
+    fold_max = next(f["p"] for f in folded_branch.folds() if f["direction"] == "max")
+    assert c.numbers["original_20ozin_first_jump_rpm"] == pytest.approx(fold_max / RPM)
+
+
+def test_find_branch_matches_the_identity(tmp_path, folded_branch):
+    from dataclasses import replace as dreplace
+
+    from tpjb.validation.pipeline.branch_lookup import find_branch
+
+    ident = {"case": "compressor_original", "parameter": "speed", "start": LO, "end": HI,
+             "unbalance_kg_m": LEVELS[-1], "station": 7, "cavitation_pressure_pa": None}
+
+    def write(name, **changes):
+        b = dreplace(folded_branch, metadata={**folded_branch.metadata,
+                                              "identity": {**ident, **changes}})
+        b.save(tmp_path / name)
+
+    write("other_unbalance.npz", unbalance_kg_m=LEVELS[0])
+    write("what_if.npz", cavitation_pressure_pa=-1e5)
+    write("short_range.npz", end=0.5 * HI)
+    assert find_branch(tmp_path, "compressor_original", LEVELS[-1], 7, LO, HI) is None
+    write("match.npz", case="/somewhere/compressor_original.toml")
+    (tmp_path / "junk.npz").write_bytes(b"not a result")
+    found = find_branch(tmp_path, "compressor_original", LEVELS[-1], 7, LO, HI)
+    assert found is not None and found.metadata["identity"]["end"] == HI
+    assert find_branch(tmp_path, "compressor_original", LEVELS[-1], 8, LO, HI) is None
+    assert find_branch(None, "compressor_original", LEVELS[-1], 7, LO, HI) is None

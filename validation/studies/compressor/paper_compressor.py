@@ -27,6 +27,10 @@ Runs (`paper_compressor_runs`: result files, content keys, reuse, checkpoints, p
   F_lin(u) = u max_speed |load| and a constant critical speed;
 * the study `compressor-linear-1987` (its metrics prefixed `linear_1987_`, its judged ones judged
   here as well), and its loads against speed for the figure.
+* branches of periodic orbits are not run here: where study `jump-map` has left a finished branch
+  in speed over a startup's whole range at its unbalance (`<output_dir>/jump_map`, looked up by
+  the identity the file records: `find_branches`), the jump checks count that branch's folds
+  instead of the ramp's jumps (`paper_compressor_checks`, J(u)).
 Post-processing: `paper_compressor_results`; the blind checks of the paper's statements and their
 exact rules: `paper_compressor_checks`. A run stopped on a film contact gets the anatomy of its
 touching pad in the run table (`contact_anatomy`: film load, edge films, how much of the run the
@@ -193,12 +197,39 @@ def _merge(a: LinearResponse, b: LinearResponse) -> LinearResponse:
                    load=np.concatenate([a.load, b.load])[order])
 
 
+# ---- branches of periodic orbits ------------------------------------------------------------------
+# where `tpjb validate --report DIR` finds the branches of study `jump-map` (its run folder; the
+# studies run in name order, so jump-map's branches are there when this study is judged)
+BRANCH_FOLDER = "jump_map"
+
+
+def find_branches(folder, configs) -> dict:
+    """{(case, amount): BranchResult} of the startups (every configuration's startup amounts)
+    that have a finished branch over the case's whole startup range in `folder`
+    (`pipeline.branch_lookup.find_branch`); {} when folder is None."""
+    from tpjb.validation.pipeline.branch_lookup import find_branch
+
+    out = {}
+    if folder is None:
+        return out
+    for c in configs:
+        us = _case(c).unbalance("startup")
+        lo, hi = _case(c).operating.startup
+        for u in us.amounts:
+            b = find_branch(folder, c, float(u), us.station, float(lo), float(hi))
+            if b is not None:
+                out[(c, float(u))] = b
+    return out
+
+
 # ---- the study ---------------------------------------------------------------------------------
 def paper_compressor(settings: Settings = FULL, roles: dict | None = None, folder=None,
-                     jobs: int | None = None, log=None, quick: bool = False) -> StudyResult:
+                     jobs: int | None = None, log=None, quick: bool = False,
+                     branch_folder=None) -> StudyResult:
     """Run (or reuse) every run of the study and judge it; `roles` {role: case name or path}
     (default ROLE_CASES), run files in `folder`, `jobs` parallel processes (default: the cores),
-    one line per finished run to `log` (default stderr)."""
+    one line per finished run to `log` (default stderr); `branch_folder`: where to look for
+    computed branches of periodic orbits of the startups (`find_branches`; None: nowhere)."""
     roles = dict(ROLE_CASES if roles is None else roles)
     folder = Path(folder if folder is not None else output_folder(None, quick))
     configs = list(roles.values())
@@ -235,7 +266,8 @@ def paper_compressor(settings: Settings = FULL, roles: dict | None = None, folde
         steady=tuple(steady_orbit(o, _case(o.spec.config).machine, settings.steady_window)
                      for o in steady),
         linear=linear, linear_1987=_loads_1987(study_1987), judged=JUDGED_BEARING, quick=quick,
-        drops=settings.drops(), folder=str(folder))
+        drops=settings.drops(), folder=str(folder),
+        branches=find_branches(branch_folder, configs))
     result = replace(result, checks=checks.evaluate(result))
     return _study_result(result, startups + steady, study_1987, settings)
 
@@ -415,10 +447,12 @@ def run_table(result: PaperCompressorResult, outcomes) -> list[dict]:
        "qualitative statements judged", plot=paper_compressor_figures,
        headline="paper_compressor_startup_response")
 def run(quick: bool = False, output_dir=None, jobs: int | None = None) -> StudyResult:
-    """The study (module docstring); `output_dir`: the report folder (run files below it),
-    `jobs`: parallel processes (default: the cores)."""
+    """The study (module docstring); `output_dir`: the report folder (run files below it; the
+    branches of study `jump-map` are looked for in its `jump_map` folder), `jobs`: parallel
+    processes (default: the cores)."""
     return paper_compressor(QUICK if quick else FULL, folder=output_folder(output_dir, quick),
-                            jobs=jobs, quick=quick)
+                            jobs=jobs, quick=quick,
+                            branch_folder=Path(output_dir) / BRANCH_FOLDER if output_dir else None)
 
 
 __all__ = ["run", "paper_compressor", "Settings", "FULL", "QUICK", "ROLE_CASES", "RAMP_RATE",

@@ -12,8 +12,12 @@ case's startup unbalances; the lower half L = u_1 .. u_(n//2), the upper half H 
 paper's "<= 10 oz in" and "15-20 oz in" of its four levels; the halves keep the amounts out of the
 code). For a startup at u: A(u) peak half peak-to-peak response, F(u) peak dynamic load, N(u)
 critical speed (speed of A's peak), P(u) peak pivot load (largest over the pads and the ramp),
-f(u) fraction of the swept speed range with some pivot unloaded, J(u) jumps (speed_response: a
-drop of more than 30 % that lasts 3 revolutions); gains g(u) = A(u) / u and h(u) = F(u) / u.
+f(u) fraction of the swept speed range with some pivot unloaded, J(u) jumps of the run-up: where
+a finished branch of periodic orbits in speed over the whole startup range exists for (role, u)
+(`PaperCompressorResult.branches`), its folds at which the speed is a local maximum along the
+branch (a slow run-up leaves the branch there, up or down: `nonlinear.branch_results`); else the
+ramp's rule (speed_response: a drop of more than 30 % that lasts 3 revolutions, which sees only
+jumps down); gains g(u) = A(u) / u and h(u) = F(u) / u.
 A startup is usable when it was run, completed its window and has the judged bearing; its peak is
 located when N(u) lies inside the analysed window by at least EDGE = 2 % of the speed at either
 end (a maximum at an end is the end of the sweep, not a peak). Quantities over the whole speed
@@ -282,18 +286,39 @@ def alternate_critical_stationary(ev, numbers):
     return _stationary(ev, "alternate", numbers)
 
 
+def _branch_jumps(branch) -> list:
+    """Speeds [rad/s] of a branch's folds where a run-up jumps (direction "max"), ascending."""
+    return sorted(f["p"] for f in branch.folds() if f["direction"] == "max")
+
+
 def _jump_counts(ev, role, numbers):
+    """J(u) at every level (module docstring): folds of the branch where one exists, else the
+    ramp's jumps; `<role>_<u>_jumps_from_branch` 1 or 0 says which."""
     levels = ev.levels(role)
-    curves = ev.startups(role, levels, numbers, peak=False, whole_range=True)
     counts = {}
-    for u, c in zip(levels, curves):
-        counts[u] = len(c.jumps)
-        numbers[f"{role}_{_oz(u)}_jumps"] = float(len(c.jumps))
-        if c.jumps:
-            w, before, after = c.jumps[0]
-            numbers[f"{role}_{_oz(u)}_first_jump_rpm"] = _rpm(w)
-            numbers[f"{role}_{_oz(u)}_first_jump_drop_mil"] = (before - after) / MIL
-    return levels, counts
+    ramp_levels = []
+    for u in levels:
+        b = ev.r.branch(ev.case(role), u)
+        if b is None:
+            ramp_levels.append(u)
+            continue
+        js = _branch_jumps(b)
+        counts[u] = len(js)
+        numbers[f"{role}_{_oz(u)}_jumps"] = float(len(js))
+        numbers[f"{role}_{_oz(u)}_jumps_from_branch"] = 1.0
+        if js:
+            numbers[f"{role}_{_oz(u)}_first_jump_rpm"] = _rpm(js[0])
+    if ramp_levels:
+        curves = ev.startups(role, ramp_levels, numbers, peak=False, whole_range=True)
+        for u, c in zip(ramp_levels, curves):
+            counts[u] = len(c.jumps)
+            numbers[f"{role}_{_oz(u)}_jumps"] = float(len(c.jumps))
+            numbers[f"{role}_{_oz(u)}_jumps_from_branch"] = 0.0
+            if c.jumps:
+                w, before, after = c.jumps[0]
+                numbers[f"{role}_{_oz(u)}_first_jump_rpm"] = _rpm(w)
+                numbers[f"{role}_{_oz(u)}_first_jump_drop_mil"] = (before - after) / MIL
+    return levels, {u: counts[u] for u in levels}
 
 
 def original_jump_at_highest(ev, numbers):

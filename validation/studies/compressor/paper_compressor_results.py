@@ -151,10 +151,16 @@ class PaperCompressorResult:
     quick: bool = False
     drops: str = ""
     folder: str = ""
+    branches: dict = field(default_factory=dict)
 
     def startup(self, case: str, amount: float) -> StartupCurves | None:
         return next((s for s in self.startups if s.config == case and
                      math.isclose(s.amount, amount, rel_tol=1e-9)), None)
+
+    def branch(self, case: str, amount: float):
+        """The branch found for the startup (case, amount), or None."""
+        return next((b for (c, a), b in self.branches.items()
+                     if c == case and math.isclose(a, amount, rel_tol=1e-9)), None)
 
     def steady_run(self, case: str) -> SteadyOrbit | None:
         return next((s for s in self.steady if s.config == case), None)

@@ -22,8 +22,11 @@ Full run:
   speeds against unbalance, from branches in unbalance at fixed speeds across the band,
   `FOLD_MAP_SPEEDS`) and the hysteresis
   loop: run-up and run-down ramps at `RAMP_RATES` through the band, their jump speeds against the
-  rate, extrapolated linearly to zero rate (the ramp's lag is first order in the rate,
-  `startup-vs-linear`) and compared with the folds: judged within 1 % (issue 18, item 4);
+  rate, extrapolated to zero rate by the slow-passage law of a fold, jump = fold + c rate^(2/3)
+  + O(rate) (`jump_map_runs.fold_from_ramps`, checked on the Duffing reference in
+  tests/reference/test_duffing_ramp.py; on a smooth part of a branch the lag is first order in the
+  rate, `startup-vs-linear`, but not at a fold) and compared with the folds: judged within 1 %
+  (issue 18, item 4);
 * why it bends that way: study `backbone` (first-harmonic K_eff of each bearing against orbit
   size, split into film and pivot parts, with the pivots' unloaded fraction for the separation
   part); this study does not recompute it (a study does not import another study), so its
@@ -52,8 +55,9 @@ import numpy as np
 
 from tpjb.reference.units import MIL, OZ_IN, RPM
 from tpjb.validation.registry import StudyResult, check, study
-from tpjb.validation.studies.transient.jump_map_runs import (BranchJob, branch_summary, ramp,
-                                                             ramp_jumps, run_branches)
+from tpjb.validation.studies.transient.jump_map_runs import (BranchJob, branch_summary,
+                                                             fold_from_ramps, ramp, ramp_jumps,
+                                                             run_branches)
 
 CONFIGURATIONS = {"original": "compressor_original", "reduced": "compressor_reduced",
                   "alternate": "compressor_alternate"}
@@ -72,7 +76,7 @@ JUMP_UNBALANCES = (60.0, 80.0, 100.0)
 JUMP_RANGE_RPM = (1500.0, 2800.0)
 FOLD_MAP_SPEEDS = (2360.0, 2400.0, 2450.0)
 FOLD_MAP_UNBALANCE = (10.0, 100.0)
-RAMP_RATES = (100.0, 50.0)               # rpm/s
+RAMP_RATES = (100.0, 50.0, 25.0)         # rpm/s: halved twice, for fold_from_ramps' error estimate
 # the quick branch: its first three points (the start on the linear orbit and two pseudo-arclength
 # steps, about 8 s of CPU each), enough to show the continuation advancing on the 64-state machine
 QUICK = BranchJob("quick_alternate_20ozin", "compressor_alternate", 20.0, 2000.0, 2400.0,
@@ -171,14 +175,11 @@ def hysteresis(data: JumpMapData, folder: str, label: str, metrics: dict, table:
                           "status": r.status, "points": int(r.rev_time.size),
                           "reached": float(r.speed[-1] / RPM),
                           "folds": f"jump at {sp / RPM:.1f}" if js else "no jump"})
-    rates = np.array(RAMP_RATES)
     for way, fold in (("up", max(up_fold)), ("down", min(down_fold))):
         js = np.array(jumps[way])
-        if np.all(np.isfinite(js)) and len(js) >= 2:
-            slope, zero = np.polyfit(rates, js, 1)
-        else:
-            zero = math.nan
+        zero, err = fold_from_ramps(RAMP_RATES, js)
         metrics[f"hysteresis_{way}_jump_extrapolated_rpm"] = zero / RPM
+        metrics[f"hysteresis_{way}_extrapolation_error_rpm"] = err / RPM     # reported
         metrics[f"hysteresis_{way}_fold_rpm"] = fold / RPM
         metrics[f"hysteresis_{way}_error"] = abs(zero - fold) / fold
         for rate, j in zip(RAMP_RATES, js):
