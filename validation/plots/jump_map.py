@@ -7,8 +7,12 @@
                                     half peak-to-peak / C_b against speed, one curve per
                                     unbalance, stable solid / unstable dashed, folds (o), the
                                     end of a branch that stopped (x)
-        jump_map_hysteresis.png     the jump case: its branch, the linear response, run-up and
-                                    run-down ramps overlaid (`plots.branch.branch_figure`)
+        jump_map_fold.png           the jump case: its branch in the unbalance at one speed,
+                                    stable solid, unstable dashed, the fold marked
+                                    (`plots.branch.branch_figure`)
+        jump_map_hysteresis.png     the jump case's loop in speed at the fold's unbalance: the
+                                    run-downs and the run-up (half peak-to-peak / C_b against
+                                    speed, both bearings), the fold speed as a vertical line
         jump_map_folds.png          the fold map: fold speed against unbalance
         jump_map_backbone.png       K_eff, K_film, K_pivot against orbit size (alternate
                                     bearings, bearing-only)
@@ -127,6 +131,74 @@ def backbone_figure(rows, path) -> str | None:
     return save(fig, path)
 
 
+def hysteresis_figure(ramps: dict, branch, path) -> str:
+    """Ramps {label: MachineResult} of the jump case, half peak-to-peak / C_b of each bearing
+    against speed, with the fold speed of `branch` (a branch in the unbalance at one speed)."""
+    from tpjb.nonlinear.results import speed_response
+
+    names = branch.metadata["bearings"]
+    w_fold = float(branch.metadata["identity"]["speed_rad_s"]) * RPM
+    ups = [f["p"] for f in branch.folds() if f["direction"] == "max"]
+    fig, axes = new_figure(1, len(names), size=(6.2 * len(names), 4.6))
+    for b, name in enumerate(names):
+        ax = axes[0, b]
+        C = branch.metadata["clearances_m"][b]
+        for label, r in ramps.items():
+            s = speed_response(r, b)
+            ax.plot(s["speed"] * RPM, s["half_pp"] / C, lw=0.9, label=label)
+        ax.axvline(w_fold, color="tab:red", ls=":", lw=1.2,
+                   label=f"fold: {w_fold:.0f} rpm" + (f" at {ups[0] / OZ_IN:.2f} oz in" if ups
+                                                       else ""))
+        ax.set_title(name, fontsize=10)
+        ax.set_xlabel("speed [rpm]")
+        ax.set_ylabel("half peak-to-peak / C_b")
+        ax.legend(fontsize=7)
+    fig.suptitle("jump case: run-downs jump up at the fold, the run-up stays on the large orbit",
+                 fontsize=10)
+    return save(fig, path)
+
+
+def jump_case_figure(branch, ramps: dict, path, bearing: int = -1) -> str:
+    """The README figure of the jump case, one bearing (default the last: the impeller end of the
+    compressor cases): left, the branch in the unbalance at one speed (half peak-to-peak / C_b,
+    stable solid, unstable dashed, the fold marked); right, the ramps {label: MachineResult} at
+    the fold's unbalance against speed, with the fold speed."""
+    from tpjb.nonlinear.results import speed_response
+
+    names = branch.metadata["bearings"]
+    b = bearing % len(names)
+    C = branch.metadata["clearances_m"][b]
+    w_fold = float(branch.metadata["identity"]["speed_rad_s"]) * RPM
+    fig, axes = new_figure(1, 2, size=(12.0, 4.6))
+    ax = axes[0, 0]
+    x = branch.p / OZ_IN
+    y = branch.measures["half_pp"][:, b] / C
+    for k, (i0, i1, st) in enumerate(stability_segments(branch.stable)):
+        ax.plot(x[i0:i1 + 1], y[i0:i1 + 1], "-" if st else "--", color="tab:blue",
+                lw=1.8 if st else 1.3, label=("stable" if st else "unstable") if k < 2 else None)
+    ups = []
+    for f in branch.folds():
+        i = f["index"]
+        ups.append(x[i])
+        ax.plot(x[i], y[i], "o", color="tab:red", ms=6, zorder=5)
+        ax.annotate(f"fold {x[i]:.2f} oz in", (x[i], y[i]), textcoords="offset points",
+                    xytext=(-80, 6), fontsize=8, color="tab:red")
+    ax.set_xlabel("unbalance [oz in]")
+    ax.set_ylabel("half peak-to-peak / C_b")
+    ax.set_title(f"{names[b]}: periodic orbits at {w_fold:.0f} rpm", fontsize=10)
+    ax.legend(fontsize=8)
+    ax = axes[0, 1]
+    for label, r in ramps.items():
+        s = speed_response(r, b)
+        ax.plot(s["speed"] * RPM, s["half_pp"] / C, lw=0.9, label=label)
+    ax.axvline(w_fold, color="tab:red", ls=":", lw=1.2, label=f"fold speed {w_fold:.0f} rpm")
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("half peak-to-peak / C_b")
+    ax.set_title(f"{names[b]}: ramps at {ups[0]:.2f} oz in" if ups else names[b], fontsize=10)
+    ax.legend(fontsize=8)
+    return save(fig, path, metadata={"Date": None} if str(path).endswith(".svg") else None)
+
+
 def jump_map_figures(data, directory) -> list:
     out = []
     os.makedirs(directory, exist_ok=True)
@@ -139,15 +211,11 @@ def jump_map_figures(data, directory) -> list:
             out.append(p)
     if data.jump_label:
         br = data.branches[data.jump_label]
-        from tpjb.nonlinear.results import speed_response
-
-        ramps = []
-        for label, r in data.ramps.items():
-            s = speed_response(r, 0)
-            ramps.append((label, s["speed"], s["half_pp"], 0))
-        out.append(branch_figure(br, os.path.join(directory, "jump_map_hysteresis.png"),
-                                 ramps=ramps, bearings=[0],
-                                 title=f"jump case {data.jump_label}: branch and ramps"))
+        out.append(branch_figure(br, os.path.join(directory, "jump_map_fold.png"),
+                                 title=f"jump case {data.jump_label}: branch in the unbalance"))
+        if data.ramps:
+            out.append(hysteresis_figure(data.ramps, br, os.path.join(directory,
+                                                                      "jump_map_hysteresis.png")))
     p = fold_map_figure(data.fold_map, os.path.join(directory, "jump_map_folds.png"))
     if p:
         out.append(p)

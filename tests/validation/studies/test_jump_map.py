@@ -4,6 +4,7 @@ marked slow and runs in the full validation."""
 
 import functools
 
+import numpy as np
 import pytest
 
 from tpjb.reference.duffing import Duffing
@@ -82,3 +83,86 @@ def test_run_branches_takes_the_default_job_count(tmp_path):
     from tpjb.validation.studies.transient.jump_map_runs import run_branches
 
     assert run_branches([], str(tmp_path / "b"), None) == {}
+
+
+@pytest.mark.slow
+def test_original_machine_folds_and_slow_run_downs_converge_to_the_fold(tmp_path):
+    """Issue 18 item 4 on a machine with a jump: the original compressor's branch in the
+    unbalance at the jump speed folds (a real multiplier through +1), and slow run-downs at the
+    fold's unbalance jump up at speeds that converge to the fold speed as the rate goes to zero:
+    extrapolated by the slow-passage law (checked on the Duffing reference,
+    tests/reference/test_duffing_ramp.py), within 1 % of the fold speed (the issue's bar; the
+    estimate's own error, from the faster pair of ramps, is reported beside it)."""
+    job = jm.jump_jobs()[0]
+    data = jm.JumpMapData()
+    br = jm.run_branches([job], str(tmp_path), 1)[job.label]
+    assert not isinstance(br, str), br
+    data.branches[job.label] = br
+    folds = [f for f in br.folds() if f["direction"] == "max"]
+    assert folds, "the small-orbit branch has no fold"
+    i = folds[0]["index"]
+    mu = np.abs(br.multipliers[i])
+    assert np.nanmax(mu) == pytest.approx(1.0, abs=0.05)      # the fold's +1 multiplier
+    metrics, table = {}, []
+    jm.hysteresis(data, str(tmp_path), job.label, metrics, table)
+    downs = [metrics[f"hysteresis_down_jump_{r:g}rpm_s_rpm"] for r in jm.RAMP_RATES]
+    assert all(np.isfinite(downs)), table
+    # every run-down jumps below the fold speed, the slower ones nearer to it
+    assert all(d < jm.JUMP_SPEED_RPM for d in downs)
+    assert downs[0] < downs[1] < downs[2]
+    assert metrics["hysteresis_down_error"] <= 0.01, metrics
+
+
+def _made_up_fold_branch():
+    """A BranchResult in the unbalance at 4300 rpm with one fold (made-up orbits: half_pp rising
+    to a turning point, then back on the unstable side)."""
+    from tpjb.nonlinear.branch_results import KINDS, BranchResult
+    from tpjb.reference.units import MIL, OZ_IN, RPM
+
+    u = np.array([10.0, 30.0, 40.0, 42.0, 41.5, 40.0]) * OZ_IN
+    h = np.array([0.3, 0.8, 1.2, 1.5, 1.8, 2.1])[:, None] * np.array([4.0, 3.5]) * MIL
+    n = u.size
+    kinds = ["start", "regular", "regular", "fold", "regular", "regular"]
+    return BranchResult(
+        p=u, x0=np.zeros((n, 2)), multipliers_re=np.full((n, 1), 0.5),
+        multipliers_im=np.zeros((n, 1)), neutral=np.zeros(n, dtype=np.int64),
+        stable=np.array([1, 1, 1, 1, 0, 0], dtype=np.int8),
+        kind=np.array([KINDS.index(k) for k in kinds], dtype=np.int8),
+        tangent_p=np.array([1.0, 0.5, 0.2, 0.0, -0.2, -0.3]), iterations=np.ones(n, np.int64),
+        ds=np.ones(n), resume_u=np.zeros(3), resume_t=np.zeros(3), measures={"half_pp": h},
+        metadata={"parameter": "unbalance", "bearings": ["coupling_end", "impeller_end"],
+                  "clearances_m": [4.0 * MIL, 3.5 * MIL],
+                  "identity": {"speed_rad_s": 4300.0 * RPM}})
+
+
+def test_jump_case_figures_draw_the_fold_and_the_ramps(tmp_path):
+    from tpjb.nonlinear.integrate import MJ_RMAX, MJ_XMAX, MJ_XMIN, MJ_YMAX, MJ_YMIN
+    from tpjb.nonlinear.results import MachineResult
+    from tpjb.validation.plots.jump_map import hysteresis_figure, jump_case_figure
+    from tpjb.validation.studies.transient.jump_map_runs import ramp_departure
+
+    br = _made_up_fold_branch()
+    assert [f["direction"] for f in br.folds()] == ["max"]
+    # a made-up run-down: one record per revolution, half_pp from the journal extremes
+    w = np.linspace(4550.0, 4050.0, 200) * 2 * np.pi / 60
+    h = np.where(w > 4250 * 2 * np.pi / 60, 1.2e-4, 2.4e-4)
+    rj = np.zeros((w.size, 2, 9))
+    for b in range(2):
+        rj[:, b, MJ_RMAX], rj[:, b, MJ_XMAX], rj[:, b, MJ_XMIN] = h, h, -h
+        rj[:, b, MJ_YMAX], rj[:, b, MJ_YMIN] = h, -h
+    t = np.arange(w.size) * 0.014
+    r = MachineResult(t=t, speed=w, state=np.zeros((w.size, 1)), journal=np.zeros((w.size, 4)),
+                      pivot_load=np.zeros((w.size, 2)), h_min=np.ones((w.size, 2)),
+                      film_force=np.zeros((w.size, 4)), rev_time=t, rev_speed=w, rev_journal=rj,
+                      rev_pads=np.zeros((7, w.size, 2)),
+                      metadata={"bearings": ["coupling_end", "impeller_end"],
+                                "pad_counts": [1, 1], "clearances_m": [4e-3 / 39.37] * 2})
+
+    # the made-up run-down steps up between the revolutions at 4250 rpm's two sides
+    d = ramp_departure(r, 0, 1.8e-4) * 60 / (2 * np.pi)
+    assert 4245 < d < 4255
+    assert np.isnan(ramp_departure(r, 0, 1.0))
+    for path in (jump_case_figure(br, {"run-down": r}, tmp_path / "case.svg"),
+                 hysteresis_figure({"run-down": r}, br, tmp_path / "loop.png")):
+        assert (tmp_path / path.rsplit("/", 1)[-1]).stat().st_size > 0
+    assert "<svg" in (tmp_path / "case.svg").read_text()

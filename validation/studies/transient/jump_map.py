@@ -16,22 +16,22 @@ Full run:
   bends to lower speed, softening; rising: stiffening);
 * the Table-1 bearing under a rotating load that grows as the speed squared (1000 lbf at 3600
   rpm), 3000 -> 5400 rpm;
-* the jump case: more unbalance on the alternate configuration (`JUMP_UNBALANCES`), the first
-  physical change tried; the smallest amount that folds is reported. Measured so far: no fold at
-  60 or 80 oz in (the constants' comment). Where one folds: its branch, the fold map (fold
-  speeds against unbalance, from branches in unbalance at fixed speeds across the band,
-  `FOLD_MAP_SPEEDS`) and the hysteresis
-  loop: run-up and run-down ramps at `RAMP_RATES` through the band, their jump speeds against the
-  rate, extrapolated to zero rate by the slow-passage law of a fold, jump = fold + c rate^(2/3)
-  + O(rate) (`jump_map_runs.fold_from_ramps`, checked on the Duffing reference in
-  tests/reference/test_duffing_ramp.py; on a smooth part of a branch the lag is first order in the
-  rate, `startup-vs-linear`, but not at a fold) and compared with the folds: judged within 1 %
-  (issue 18, item 4);
+* the jump case (`JUMP_CASE`, the constants' comment says how it was found): the original
+  machine in the unbalance at JUMP_SPEED_RPM, 10 -> 50 oz in, from the linear orbit: the
+  small-orbit branch ends at a fold u* (the unbalance at which the machine first has more than
+  one orbit at that speed); the fold map: the same at FOLD_MAP_SPEEDS (fold unbalance against
+  speed); the loop in speed at u* (`hysteresis`): run-downs at `RAMP_RATES` from above the fold
+  speed jump up near it, their jump speeds against the rate extrapolated to zero rate by the
+  slow-passage law of a fold, jump = fold + c rate^(2/3) + O(rate) (`jump_map_runs.fold_from_ramps`,
+  checked on the Duffing reference in tests/reference/test_duffing_ramp.py; on a smooth part of a
+  branch the lag is first order in the rate, `startup-vs-linear`, but not at a fold) and
+  compared with the fold speed: judged within 1 % (issue 18, item 4); one run-up from
+  RUN_UP_FROM_RPM shows the other, large orbit at the same speeds;
 * why it bends that way: study `backbone` (first-harmonic K_eff of each bearing against orbit
   size, split into film and pivot parts, with the pivots' unloaded fraction for the separation
   part); this study does not recompute it (a study does not import another study), so its
   `backbone` field stays empty.
-* refinement at the jump case's upper fold: the orbit there with the integrator tolerance halved
+* refinement at the jump case's fold: the orbit there with the integrator tolerance halved
   and with the film cells doubled (`orbit_refinement`): its half peak-to-peak changes by less
   than 1 % (judged).
 
@@ -56,26 +56,39 @@ import numpy as np
 from tpjb.reference.units import MIL, OZ_IN, RPM
 from tpjb.validation.registry import StudyResult, check, study
 from tpjb.validation.studies.transient.jump_map_runs import (BranchJob, branch_summary,
-                                                             fold_from_ramps, ramp, ramp_jumps,
-                                                             run_branches)
+                                                             fold_from_ramps, ramp,
+                                                             ramp_departure, run_branches)
 
 CONFIGURATIONS = {"original": "compressor_original", "reduced": "compressor_reduced",
                   "alternate": "compressor_alternate"}
 UNBALANCES_OZIN = (5.0, 10.0, 15.0, 20.0)
 SPEED_RANGE_RPM = (500.0, 6930.0)
 TABLE1 = BranchJob("table1_1000lbf", "table1_bearing", 1000.0, 3000.0, 5400.0, problem="bearing")
-# the jump case: more unbalance on the alternate configuration, across its first peak. Measured
-# (default branch settings): 60 oz in peaks at 2334 rpm (impeller end 1.86 C_b half pk-pk) with
-# its steepest flank at 2359 rpm (largest |multiplier| 0.984, no fold); 80 oz in peaks near
-# 2373 rpm (2.35 C_b), loses stability by period doubling over 2306-2322 rpm and has no fold to
-# 2406 rpm (|multiplier| at most 0.950 on the flank); in the unbalance at 2380 rpm, 10 -> 86 oz in
-# rises steeply near 56-67 oz in (|multiplier| at most 0.974) without a fold. 100 oz in is the
-# next step up.
-JUMP_CASE = "compressor_alternate"
-JUMP_UNBALANCES = (60.0, 80.0, 100.0)
-JUMP_RANGE_RPM = (1500.0, 2800.0)
-FOLD_MAP_SPEEDS = (2360.0, 2400.0, 2450.0)
-FOLD_MAP_UNBALANCE = (10.0, 100.0)
+# the jump case: more unbalance on the original machine (its calibrated, frozen case). Searched
+# (default branch settings, `tpjb branch` / `tpjb startup`, reported in README): the alternate
+# configuration at 60 / 80 oz in stiffens steeply without a fold; the original in speed at 30 oz in
+# peaks at about 3670 rpm (1.1 C_b impeller end) without a fold, at 35 and 40 oz in its branch
+# from the low end climbs past 1.5 C_b on a stiffening large-orbit branch (at 40 oz in a run-up
+# follows it until a pad wipes at 4779 rpm), while a run-down at 40 oz in stays on a small orbit
+# and jumps up near 4200 rpm: two stable orbits at one speed. The branch in the unbalance at
+# JUMP_SPEED_RPM follows the small orbit from 10 oz in and folds where it ends.
+JUMP_CASE = "compressor_original"
+JUMP_SPEED_RPM = 4300.0
+JUMP_UNBALANCE_OZIN = (10.0, 50.0)
+# the ramps at the fold's unbalance: run-downs from +RAMP_SPAN_RPM above the fold speed to
+# -RAMP_SPAN_RPM below it (they jump up near the fold), one run-up from RUN_UP_FROM_RPM (the
+# large-orbit branch, as a startup reaches it) to +RAMP_SPAN_RPM
+RAMP_SPAN_RPM = 250.0
+RUN_UP_FROM_RPM = 3000.0
+# a run-down has jumped once its first bearing's orbit exceeds DEPARTURE x the orbit at the fold
+# (`jump_map_runs.ramp_departure`): well past the fold's bottleneck, well below the large orbit
+# (about twice the fold's at the jump case)
+DEPARTURE = 1.5
+FOLD_MAP_SPEEDS = (4500.0, 4700.0)
+# points per branch in the unbalance: the fold at 4300 rpm is point 48 from 10 oz in (measured);
+# a few dozen more follow the unstable orbits beyond it, where pads reach their tilt stops and the
+# steps shrink
+JUMP_POINTS = 80
 RAMP_RATES = (100.0, 50.0, 25.0)         # rpm/s: halved twice, for fold_from_ramps' error estimate
 # the quick branch: its first three points (the start on the linear orbit and two pseudo-arclength
 # steps, about 8 s of CPU each), enough to show the continuation advancing on the 64-state machine
@@ -91,13 +104,15 @@ def speed_jobs() -> list[BranchJob]:
 
 
 def jump_jobs() -> list[BranchJob]:
-    return [BranchJob(f"jump_alternate_{u:g}ozin", JUMP_CASE, u, *JUMP_RANGE_RPM)
-            for u in JUMP_UNBALANCES]
+    return [BranchJob(f"jump_original_{JUMP_SPEED_RPM:.0f}rpm", JUMP_CASE, 0.0,
+                      *JUMP_UNBALANCE_OZIN, parameter="unbalance", speed_rpm=JUMP_SPEED_RPM,
+                      max_points=JUMP_POINTS)]
 
 
 def fold_map_jobs() -> list[BranchJob]:
-    return [BranchJob(f"foldmap_alternate_{w:.0f}rpm", JUMP_CASE, 0.0, *FOLD_MAP_UNBALANCE,
-                      parameter="unbalance", speed_rpm=w) for w in FOLD_MAP_SPEEDS]
+    return [BranchJob(f"foldmap_original_{w:.0f}rpm", JUMP_CASE, 0.0, *JUMP_UNBALANCE_OZIN,
+                      parameter="unbalance", speed_rpm=w, max_points=JUMP_POINTS)
+            for w in FOLD_MAP_SPEEDS]
 
 
 @dataclass
@@ -152,38 +167,43 @@ def fold_speeds(result) -> list[tuple[float, str]]:
 
 
 def hysteresis(data: JumpMapData, folder: str, label: str, metrics: dict, table: list) -> None:
-    """Run-up and run-down ramps through the jump case's band at RAMP_RATES; their jump speeds,
-    extrapolated to zero rate, against the branch's folds (module docstring)."""
+    """The jump case's loop in speed at the unbalance u* of its fold in the unbalance at
+    JUMP_SPEED_RPM: on the small-orbit branch the fold (u*, w*) is where that branch ends, so at u*
+    the small orbits exist down to w* and a slow run-down jumps up there. Run-downs from
+    w* + RAMP_SPAN_RPM to w* - RAMP_SPAN_RPM at RAMP_RATES: their jump speeds, extrapolated to zero
+    rate (`fold_from_ramps`), against w*. One run-up from RUN_UP_FROM_RPM at the fastest rate shows
+    the other stable orbit over the same speeds (or where it ends)."""
     br = data.branches[label]
-    folds = fold_speeds(br)
-    up_fold = [p for p, d in folds if d == "max"]
-    down_fold = [p for p, d in folds if d == "min"]
-    if not (up_fold and down_fold):
+    ups = [f for f in br.folds() if f["direction"] == "max"]
+    if not ups:
         return
-    u = float(br.metadata["identity"]["unbalance_kg_m"]) / OZ_IN
-    lo = min(down_fold) / RPM - 300.0
-    hi = max(up_fold) / RPM + 300.0
-    jumps = {"up": [], "down": []}
+    u = ups[0]["p"] / OZ_IN
+    level = DEPARTURE * float(br.measures["half_pp"][ups[0]["index"], 0])
+    w_fold = float(br.metadata["identity"]["speed_rad_s"]) / RPM
+    hi, lo = w_fold + RAMP_SPAN_RPM, w_fold - RAMP_SPAN_RPM
+    metrics["hysteresis_unbalance_ozin"] = u
+    jumps = []
     for rate in RAMP_RATES:
-        for way, (a, b) in (("up", (lo, hi)), ("down", (hi, lo))):
-            r = ramp(JUMP_CASE, u, a, b, rate, folder)
-            data.ramps[f"run-{way} {rate:g} rpm/s"] = r
-            js = ramp_jumps(r, 0)
-            sp = js[0][0] if js else math.nan
-            jumps[way].append(sp)
-            table.append({"branch": f"ramp {way} {rate:g} rpm/s", "parameter": "speed",
-                          "status": r.status, "points": int(r.rev_time.size),
-                          "reached": float(r.speed[-1] / RPM),
-                          "folds": f"jump at {sp / RPM:.1f}" if js else "no jump"})
-    for way, fold in (("up", max(up_fold)), ("down", min(down_fold))):
-        js = np.array(jumps[way])
-        zero, err = fold_from_ramps(RAMP_RATES, js)
-        metrics[f"hysteresis_{way}_jump_extrapolated_rpm"] = zero / RPM
-        metrics[f"hysteresis_{way}_extrapolation_error_rpm"] = err / RPM     # reported
-        metrics[f"hysteresis_{way}_fold_rpm"] = fold / RPM
-        metrics[f"hysteresis_{way}_error"] = abs(zero - fold) / fold
-        for rate, j in zip(RAMP_RATES, js):
-            metrics[f"hysteresis_{way}_jump_{rate:g}rpm_s_rpm"] = j / RPM
+        r = ramp(JUMP_CASE, u, hi, lo, rate, folder)
+        data.ramps[f"run-down {rate:g} rpm/s"] = r
+        sp = ramp_departure(r, 0, level) / RPM
+        jumps.append(sp)
+        metrics[f"hysteresis_down_jump_{rate:g}rpm_s_rpm"] = sp
+        table.append({"branch": f"run-down {rate:g} rpm/s at {u:.2f} oz in", "parameter": "speed",
+                      "status": r.status, "points": int(r.rev_time.size),
+                      "reached": float(r.speed[-1] / RPM),
+                      "folds": f"jump at {sp:.1f} rpm" if math.isfinite(sp) else "no jump"})
+    up = ramp(JUMP_CASE, u, RUN_UP_FROM_RPM, hi, RAMP_RATES[0], folder)
+    data.ramps[f"run-up {RAMP_RATES[0]:g} rpm/s"] = up
+    table.append({"branch": f"run-up {RAMP_RATES[0]:g} rpm/s at {u:.2f} oz in",
+                  "parameter": "speed", "status": up.status, "points": int(up.rev_time.size),
+                  "reached": float(up.speed[-1] / RPM), "message": up.message})
+    zero, err = fold_from_ramps(RAMP_RATES, jumps)
+    metrics["hysteresis_down_jump_extrapolated_rpm"] = zero
+    metrics["hysteresis_down_extrapolation_error_rpm"] = err              # reported
+    metrics["hysteresis_down_fold_rpm"] = w_fold
+    metrics["hysteresis_down_error"] = abs(zero - w_fold) / w_fold
+    metrics["hysteresis_up_reached_rpm"] = float(up.speed[-1] / RPM)     # reported
 
 
 def orbit_refinement(result, fold_index: int) -> dict:
@@ -197,10 +217,13 @@ def orbit_refinement(result, fold_index: int) -> dict:
 
     ident = result.metadata["identity"]
     i = max(0, fold_index - 1)
-    w = float(result.p[i])
+    if result.metadata["parameter"] == "speed":
+        w, amount, top = float(result.p[i]), ident["unbalance_kg_m"], float(ident["end"])
+    else:                                   # a branch in the unbalance at one speed
+        w, amount = float(ident["speed_rad_s"]), float(result.p[i])
+        top = w
     mach = machine_case(ident["case"]).machine
-    unb = unbalance_at(mach, ident["station"], ident["unbalance_kg_m"], ident["phase_rad"])
-    top = float(ident["end"])
+    unb = unbalance_at(mach, ident["station"], amount, ident["phase_rad"])
     base = result.measures["half_pp"][i]
     out = {}
     for tag, tol, cells in (("halved_tolerance", MACHINE_TOLERANCE.halved(), None),
@@ -270,20 +293,18 @@ def _full_metrics(data: JumpMapData, folder: str, metrics: dict, tolerances: dic
     if jumps:
         data.jump_label = jumps[0]
         br = data.branches[jumps[0]]
-        metrics["jump_smallest_unbalance_ozin"] = br.metadata["identity"]["unbalance_kg_m"] / OZ_IN
-        for k, (p, way) in enumerate(fold_speeds(br)):
-            metrics[f"jump_fold_{k}_rpm"] = p / RPM
+        for k, f in enumerate(br.folds()):
+            metrics[f"jump_fold_{k}_ozin"] = f["p"] / OZ_IN
         hysteresis(data, folder, jumps[0], metrics, table)
-        for way in ("up", "down"):
-            if f"hysteresis_{way}_error" in metrics:
-                tolerances[f"hysteresis_{way}_error"] = 0.01
+        if "hysteresis_down_error" in metrics:
+            tolerances["hysteresis_down_error"] = 0.01
         upper = [f["index"] for f in br.folds() if f["direction"] == "max"]
         if upper:
             ref = orbit_refinement(br, upper[0])
             for k, v in ref.items():
                 metrics[f"refinement_{k}"] = v
                 tolerances[f"refinement_{k}"] = 0.01
-    for label in (j.label for j in fold_map_jobs()):
+    for label in (j.label for j in jump_jobs() + fold_map_jobs()):
         r = data.branches.get(label)
         if r is None:
             continue
@@ -291,13 +312,6 @@ def _full_metrics(data: JumpMapData, folder: str, metrics: dict, tolerances: dic
         for f in r.folds():
             data.fold_map.append({"speed_rpm": w / RPM, "unbalance_ozin": f["p"] / OZ_IN,
                                   "direction": f["direction"]})
-    for jl in (j.label for j in jump_jobs()):
-        r = data.branches.get(jl)
-        if r is not None:
-            for p, way in fold_speeds(r):
-                data.fold_map.append({"speed_rpm": p / RPM, "unbalance_ozin":
-                                      r.metadata["identity"]["unbalance_kg_m"] / OZ_IN,
-                                      "direction": way})
 
 
 def _figures(result, directory) -> list:

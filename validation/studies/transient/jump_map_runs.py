@@ -11,6 +11,8 @@ ramps of the hysteresis loop and their jumps.
         `drop` of the larger side from one revolution to the next that persists for three
         revolutions (the rule of `results.speed_response`, both ways)
 
+    ramp_departure(result, bearing, level) -> speed [rad/s] or NaN
+        where a ramp's per-revolution half peak-to-peak first exceeds `level` (interpolated)
     fold_from_ramps(rates, jump_speeds) -> (fold estimate, error estimate)
         the zero-rate limit of ramp jump speeds under the slow-passage law (below)
 
@@ -163,6 +165,23 @@ def ramp_jumps(result, bearing: int, drop: float = 0.3, window: int = 3) -> list
                 continue
         i += 1
     return jumps
+
+
+def ramp_departure(result, bearing: int, level: float) -> float:
+    """Speed [rad/s] at which a ramp's half peak-to-peak response (`results.speed_response`)
+    first rises above `level` [m], linearly interpolated between the two revolutions; NaN if it
+    never does. Near a fold the jump is not one revolution's step (the orbit leaves the fold's
+    bottleneck slowly), so a ramp's jump is read as this crossing of a level past the fold orbit."""
+    from tpjb.nonlinear.results import speed_response
+
+    s = speed_response(result, bearing)
+    h, sp = s["half_pp"], s["speed"]
+    above = np.flatnonzero(h > level)
+    if above.size == 0 or above[0] == 0:
+        return math.nan
+    i = int(above[0])
+    f = (level - h[i - 1]) / (h[i] - h[i - 1])
+    return float(sp[i - 1] + f * (sp[i] - sp[i - 1]))
 
 
 def ramp(case: str, unbalance_ozin: float, start_rpm: float, end_rpm: float, rate_rpm_s: float,
