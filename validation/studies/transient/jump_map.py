@@ -85,7 +85,7 @@ RUN_UP_FROM_RPM = 3000.0
 # (about twice the fold's at the jump case)
 DEPARTURE = 1.5
 FOLD_MAP_SPEEDS = (4500.0, 4700.0)
-# points per branch in the unbalance: the fold at 4300 rpm is point 48 from 10 oz in (measured);
+# points per branch in the unbalance: the fold at 4300 rpm is point 47 of the branch from 10 oz in (measured);
 # a few dozen more follow the unstable orbits beyond it, where pads reach their tilt stops and the
 # steps shrink
 JUMP_POINTS = 80
@@ -160,10 +160,6 @@ def _row(label: str, result) -> dict:
         row[f"{n}_unloaded_max"] = s["unloaded_max"][b]
     row["message"] = s["message"]
     return row
-
-
-def fold_speeds(result) -> list[tuple[float, str]]:
-    return [(f["p"], f["direction"]) for f in result.folds()]
 
 
 def hysteresis(data: JumpMapData, folder: str, label: str, metrics: dict, table: list) -> None:

@@ -6,11 +6,8 @@ ramps of the hysteresis loop and their jumps.
         start, end: the range, in rpm for a branch in speed, in oz in for one in unbalance
     run_branches(jobs, folder, n_jobs) -> {label: BranchResult}   (files in folder: resumable)
     branch_summary(result) -> dict        status, folds, peaks per bearing, neutral, unloaded
-    ramp_jumps(result, bearing, drop=0.3) -> [(speed [rad/s], before [m], after [m])]
-        every jump of a ramp's per-revolution response, up or down: a change by more than
-        `drop` of the larger side from one revolution to the next that persists for three
-        revolutions (the rule of `results.speed_response`, both ways)
-
+    ramp(case, unbalance_ozin, start_rpm, end_rpm, rate_rpm_s, folder) -> MachineResult
+        a run-up or run-down, kept in folder (resumed)
     ramp_departure(result, bearing, level) -> speed [rad/s] or NaN
         where a ramp's per-revolution half peak-to-peak first exceeds `level` (interpolated)
     fold_from_ramps(rates, jump_speeds) -> (fold estimate, error estimate)
@@ -144,27 +141,6 @@ def branch_summary(result) -> dict:
     mu = np.abs(result.multipliers_re + 1j * result.multipliers_im)
     out["multiplier_abs_max"] = float(np.nanmax(mu)) if np.isfinite(mu).any() else float("nan")
     return out
-
-
-def ramp_jumps(result, bearing: int, drop: float = 0.3, window: int = 3) -> list:
-    """Jumps of a ramp's response up or down (module docstring)."""
-    from tpjb.nonlinear.results import speed_response
-
-    s = speed_response(result, bearing, jump_drop=drop, jump_window=window)
-    h, sp = s["half_pp"], s["speed"]
-    jumps = []
-    i = 1
-    while i < h.size - window + 1:
-        lo, hi = sorted((h[i - 1], h[i]))
-        if hi > 0 and lo < (1.0 - drop) * hi:
-            before = h[max(0, i - window):i]
-            after = h[i:i + window]
-            if (after.max() < (1 - drop) * before.min()) or (after.min() * (1 - drop) > before.max()):
-                jumps.append((float(sp[i]), float(h[i - 1]), float(h[i])))
-                i += window
-                continue
-        i += 1
-    return jumps
 
 
 def ramp_departure(result, bearing: int, level: float) -> float:
