@@ -6,6 +6,7 @@ study shares.
 | `bearing_runs` | bearing-only case -> `nonlinear.system.BearingSystem` -> static equilibrium (linear solve, then a damped settle for the pad weight) -> orbit |
 | `machine_runs` | machine case -> `MachineSystem` (modal cut-off) -> static equilibrium (Newton on the transient's statics) -> speed ramp or constant-speed run |
 | `branch_runs`  | case -> system -> linear synchronous start -> continuation of periodic orbits (branch file, resumable); the linear response beside it |
+| `branch_lookup` | a computed branch for a run: the branch files of a folder matched to a case, unbalance and speed range by their recorded identity |
 | `what_if`      | the same machine with some bearing models changed (`with_bearings`), e.g. another film cavitation pressure |
 | `machine_modes` | the least-stable mode by the transient's own equations: rightmost Jacobian eigenvalue at the Newton statics |
 | `synchronous`  | a machine's synchronous response by the transient and by the linear model about the same equilibrium, per bearing |
