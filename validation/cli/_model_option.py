@@ -4,13 +4,15 @@ pad_inertia contact|literal) and the leading-edge inlet pressure (`tpjb.nonlinea
 supply_pressure, a gauge pressure with units, and ram_fraction, a number) for every bearing of the
 case (the inlet keys for every bearing with pad edges, i.e. not a plain one).
 
-It is sugar for a variant case file: the option writes a small TOML file that `extends` the case
-and sets its `[model]` table and, for the inlet keys, each bearing's `[bearing.<name>]`
+The options become changes of a run request (`tpjb.validation.pipeline.request`: a
+`ModelOption` per [model] key, an `InletValue` per inlet key), `args.request`; a command that
+reads a case file gets the request's serialised form, a small TOML file that `extends` the case and
+sets its `[model]` table and, for the inlet keys, each bearing's `[bearing.<name>]`
 supply_pressure / ram_fraction (the same thing a user writes by hand, see `tpjb.reference.cases`;
 a machine whose bearings live in a bearing file gets a bearing variant that extends that file, and
 its `[machine] bearing_file` points at it), in a temporary folder that lives as long as the
-command, and the command runs on that file. So the options reach the transient and the linear
-models by the one route every case input takes.
+command (`args.case`). Both load to the same bearings (tested), so the options reach the transient
+and the linear models alike.
 """
 
 from __future__ import annotations
@@ -18,7 +20,6 @@ from __future__ import annotations
 import atexit
 import dataclasses
 import math
-import re
 import shutil
 import tempfile
 from pathlib import Path
@@ -87,77 +88,36 @@ def _folder() -> Path:
     return _DIR[0]
 
 
-def _cited_value(v):
-    return v["value"] if isinstance(v, dict) and "value" in v else v
+def request(case, options: dict):
+    """The run request (`tpjb.validation.pipeline.request.RunRequest`) of `case` (a name, a path
+    or a request) with the parsed options: a `ModelOption` per [model] key, an `InletValue` per
+    inlet key (its SI value and the text as written), in sorted key order."""
+    from tpjb.validation.pipeline.request import InletValue, ModelOption, as_request
 
-
-def _bearing_lines(raw: dict, options: dict) -> list[str]:
-    """[bearing.<name>] tables setting the inlet keys for every non-plain bearing of `raw`."""
-    lines = []
-    for name, table in (raw.get("bearing") or {}).items():
-        if not isinstance(table, dict) or _cited_value(table.get("kind", "tilting")) == "plain":
-            continue
-        lines += ["", f"[bearing.{_toml_key(name)}]"]
-        if "supply_pressure" in options:
-            lines.append(f"supply_pressure = {_toml_string(options['supply_pressure'])}")
-        if "ram_fraction" in options:
-            lines.append(f"ram_fraction = {float(options['ram_fraction'])!r}")
-    return lines
-
-
-def _toml_string(text: str) -> str:
-    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
-
-
-def _toml_key(name: str) -> str:
-    return name if re.fullmatch(r"[A-Za-z0-9_-]+", name) else _toml_string(name)
-
-
-def _header(name: str, base: str, summary: str) -> list[str]:
-    return ["[case]", f"name = {_toml_string(name)}", f"extends = {_toml_string(base)}",
-            f"summary = {_toml_string(summary)}"]
+    inlet = _inlet(options)
+    changes = [InletValue(k, getattr(inlet, k), options[k] if k == "supply_pressure" else None)
+               if k in INLET_FIELDS else ModelOption(k, v) for k, v in sorted(options.items())]
+    return as_request(case).with_changes(*changes)
 
 
 def variant(case: str, options: dict) -> str:
-    """Path of a variant of `case` (a built-in name or a TOML path) with the options: the `[model]`
-    keys, and the inlet keys on every bearing (module docstring)."""
-    folder = _folder()
-    base = case if not case.endswith(".toml") else str(Path(case).resolve())
-    stem = Path(case).stem
-    tag = "+".join(f"{k}={v}" for k, v in sorted(options.items()))
-    model = {k: v for k, v in options.items() if k not in INLET_FIELDS}
-    inlet = {k: v for k, v in options.items() if k in INLET_FIELDS}
-    file_tag = tag if not inlet else re.sub(r"[^A-Za-z0-9=+._-]", "_", tag)
-    lines = _header(f"{stem}+{tag}", base, f"{stem} with model options {tag} (tpjb --model)")
-    if model:
-        lines += ["", "[model]"] + [f'{k} = "{v}"' for k, v in sorted(model.items())]
-    if inlet:
-        from tpjb.reference import cases
-
-        raw, source = cases.read(case)
-        bearing_file = _cited_value((raw.get("machine") or {}).get("bearing_file"))
-        if isinstance(bearing_file, str):            # the bearings live in a bearing case file
-            bearing_file = str(Path(source).parent / Path(bearing_file).expanduser())
-            braw, _ = cases.read(bearing_file)
-            bpath = folder / f"{Path(bearing_file).stem}+{file_tag}.toml"
-            blines = _header(f"{Path(bearing_file).stem}+{tag}", str(Path(bearing_file).resolve()),
-                             f"bearings with {tag} (tpjb --model)") + _bearing_lines(braw, inlet)
-            bpath.write_text("\n".join(blines) + "\n")
-            lines += ["", "[machine]", f"bearing_file = {_toml_string(str(bpath))}"]
-        else:
-            lines += _bearing_lines(raw, inlet)
-    path = folder / f"{stem}+{file_tag}.toml"
-    path.write_text("\n".join(lines) + "\n")
-    return str(path)
+    """Path of the serialised form of `request(case, options)`: a variant case file of `case`
+    with the options (module docstring), in a temporary folder that lives as long as the
+    process."""
+    return request(case, options).write_toml(_folder())
 
 
 def apply(args) -> None:
-    """Replace the case(s) of parsed arguments by their --model variants (no-op without --model)."""
+    """With --model: `args.request` (`args.requests`) the run request(s) of the case(s) with the
+    options, and `args.case` (`args.cases`) the path of its serialised form, for the commands
+    that read a case file (no-op without --model)."""
     text = getattr(args, "model", None)
     if not text:
         return
     options = parse(text)
     if hasattr(args, "case"):
-        args.case = variant(args.case, options)
+        args.request = request(args.case, options)
+        args.case = args.request.write_toml(_folder())
     if hasattr(args, "cases"):
-        args.cases = [variant(c, options) for c in args.cases]
+        args.requests = [request(c, options) for c in args.cases]
+        args.cases = [r.write_toml(_folder()) for r in args.requests]
