@@ -20,7 +20,7 @@ leading-edge inlet keys (supply_pressure, ram_fraction) good or bad, a bad
 with good, bad, missing or unknown keys; or the file's bytes are damaged (non-UTF-8 bytes, cut
 short). `write_mutant(tmp, mutant)` writes the result and returns the path to load.
 
-The writer is the sweep's (`tpjb.validation.sweep.toml_text.dumps`, whose round trip
+The writer is the sweep's (`tpjb.validation.pipeline.toml_text.dumps`, whose round trip
 tomllib.loads(dumps(d)) == d for every document of TOML values has its own hypothesis test), so the
 mutated document is exactly the dict the strategy built. The wall-time budget and the in-process
 command line come from the tests' shared fixtures (`tests/conftest.py`: `wall_budget_cm`,
@@ -38,7 +38,7 @@ from pathlib import Path
 
 from hypothesis import strategies as st
 
-from tpjb.validation.sweep.toml_text import dumps
+from tpjb.validation.pipeline.toml_text import dumps
 
 CASES_DIR = Path(str(resources.files("tpjb.reference.cases")))
 CASE_FILES = sorted(p.name for p in CASES_DIR.glob("*.toml"))

@@ -162,7 +162,8 @@ def _cmd_branch(args) -> int:
         os.makedirs(args.out, exist_ok=True)
         common["checkpoint"] = path
         result = branch_runs.machine_branch(
-            args.case, a0, start, end, parameter=args.param, speed=None if by_speed else w0,
+            getattr(args, "request", args.case), a0, start, end, parameter=args.param,
+            speed=None if by_speed else w0,
             station=station, cells=args.cells, tolerance=tol, settings=settings,
             cavitation_pressure=p_cav, **common)
     elif kind == "bearing":

@@ -221,7 +221,7 @@ def _cmd_simulate(args) -> int:
     try:
         settle = _settle(args.settle)
         p_cav = _cavitation_pressure(args)
-        result = steady_run(args.case, amounts[0], speed, args.revolutions, station, args.cells,
+        result = steady_run(getattr(args, "request", args.case), amounts[0], speed, args.revolutions, station, args.cells,
                             progress=_progress(args), settle_time=settle, start=args.start,
                             cavitation_pressure=p_cav, integrator=args.integrator)
     except SimulationError as exc:
@@ -331,7 +331,7 @@ def _cmd_startup(args) -> int:
     p_cav = _cavitation_pressure(args)
     os.makedirs(args.out, exist_ok=True)
     labels = [f"{a / OZ_IN:g} oz in" for a in amounts]
-    jobs = [(args.case, a, station, start, end, rate, args.cells,
+    jobs = [(getattr(args, "request", args.case), a, station, start, end, rate, args.cells,
              startup_file(args.out, args.case, a), settle,
              args.resume, p_cav, args.integrator)
             for a in amounts]

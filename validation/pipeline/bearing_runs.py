@@ -32,22 +32,24 @@ from tpjb.nonlinear.system import BearingSystem
 _EQ_CACHE: dict = {}
 
 
-def bearing_case(case: str = "table1_bearing"):
-    """(case object, bearing name, Bearing) of a bearing-only case with exactly one bearing."""
-    from tpjb.reference import cases
+def bearing_case(case="table1_bearing"):
+    """(case object, bearing name, Bearing) of a bearing-only case with exactly one bearing;
+    `case` a case name or path or a run request (`request.RunRequest`: its changes applied)."""
+    from tpjb.validation.pipeline.request import as_request
 
-    c = cases.load(case)
+    req = as_request(case)
+    c = req.changed
     if getattr(c, "kind", None) != "bearing":
-        raise InputError("case", case, "a bearing-only case (kind = 'bearing')")
+        raise InputError("case", req.name, "a bearing-only case (kind = 'bearing')")
     names = list(c.bearings)
     if len(names) != 1:
-        raise InputError("case", case, f"a case with one bearing (has {names})")
+        raise InputError("case", req.name, f"a case with one bearing (has {names})")
     return c, names[0], c.bearings[names[0]]
 
 
 def table1_system(rotating_load: float = 0.0, speed: float | None = None,
-                  cells: int | None = None, case: str = "table1_bearing") -> BearingSystem:
-    """Bearing-only system of a bearing case: its journal mass and static load, `speed` [rad/s]
+                  cells: int | None = None, case="table1_bearing") -> BearingSystem:
+    """Bearing-only system of a bearing case (name, path or run request): its journal mass and static load, `speed` [rad/s]
     (default the case speed), rotating load amplitude [N], `cells` per pad (default the case's)."""
     c, name, bearing = bearing_case(case)
     op = c.operating

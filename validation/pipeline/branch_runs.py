@@ -19,7 +19,9 @@ Speeds [rad/s], unbalances [kg m]. For parameter "speed" (start, end) is the spe
 `unbalance` the fixed amount; for "unbalance" (start, end) is the range of amounts (start > 0:
 the linear start needs a load to scale) and `speed` the fixed speed. Bad requests are
 `InputError`s (a speed range outside the case's, an unbalance that is not > 0), a branch that
-cannot start is a `SimulationError` (with its reason).
+cannot start is a `SimulationError` (with its reason). `case` is a case name or path or a run
+request (`request.RunRequest`, loaded once per branch); a request's own changes are part of the
+branch's identity (`identity["changes"]`).
 """
 
 from __future__ import annotations
@@ -34,6 +36,7 @@ from tpjb.nonlinear.errors import InputError, SimulationError
 from tpjb.nonlinear.integrate import Tolerance
 from tpjb.validation.pipeline.machine_runs import (MACHINE_CUTOFF_FACTOR, MACHINE_TOLERANCE,
                                                    machine_case, machine_equilibrium)
+from tpjb.validation.pipeline.request import as_request
 
 # slack on the case's speed range (a speed given in rpm and converted back)
 RANGE_SLACK = 1e-6
@@ -147,7 +150,7 @@ def _run(problem, y_start, start: float, end: float, settings: Settings, meta: d
     return result
 
 
-def machine_branch(case: str, unbalance: float, start: float, end: float, *,
+def machine_branch(case, unbalance: float, start: float, end: float, *,
                    parameter: str = "speed", speed: float | None = None,
                    station="impeller", phase: float = 0.0, cells: int | None = None,
                    cutoff_factor: float = MACHINE_CUTOFF_FACTOR,
@@ -162,7 +165,9 @@ def machine_branch(case: str, unbalance: float, start: float, end: float, *,
 
     if parameter not in ("speed", "unbalance"):
         raise InputError("parameter", parameter, "'speed' or 'unbalance'")
-    lo, hi = speed_range(case)
+    given = as_request(case)
+    req = as_request(given, cavitation_pressure)
+    lo, hi = speed_range(req)
     if parameter == "speed":
         if not (math.isfinite(unbalance) and unbalance > 0):
             raise InputError("--unbalance", unbalance, "an amount > 0 (a branch in speed at "
@@ -176,17 +181,16 @@ def machine_branch(case: str, unbalance: float, start: float, end: float, *,
         if not (math.isfinite(start) and math.isfinite(end) and 0 < start < end):
             raise InputError("--unbalance", (start, end), "a range of amounts 0 < start < end")
         w_top, w_start, amount = speed, speed, end
-    c = machine_case(case, cavitation_pressure)
+    c = machine_case(req)
     mach = c.machine
     unb = unbalance_at(mach, station, amount, phase)
     cutoff = cutoff_factor * w_top
     ms = MachineSystem(mach, w_top, (unb,), cells=cells, cutoff=cutoff)
     balanced = MachineSystem(mach, w_top, (), cells=cells, cutoff=cutoff)
-    y_eq, info = machine_equilibrium(case, w_start, cells, top_speed=w_top,
-                                     cutoff_factor=cutoff_factor,
-                                     cavitation_pressure=cavitation_pressure)
+    y_eq, info = machine_equilibrium(req, w_start, cells, top_speed=w_top,
+                                     cutoff_factor=cutoff_factor)
     if not info.get("converged"):
-        raise SimulationError(f"the branch cannot start: no static equilibrium of {case!r} at "
+        raise SimulationError(f"the branch cannot start: no static equilibrium of {req.name!r} at "
                               f"{w_start * 30 / math.pi:.0f} rpm ({info.get('method')})")
     problem = MachineOrbits(ms, parameter, tolerance)
     for s in (ms, balanced):
@@ -196,14 +200,16 @@ def machine_branch(case: str, unbalance: float, start: float, end: float, *,
     y_start = synchronous_state(ms, balanced, y_eq)
     problem.set_template(y_start)
     settings = _settings(settings, start, end, tolerance)
-    identity = {"case": case, "parameter": parameter, "start": start, "end": end,
+    identity = {"case": req.name, "parameter": parameter, "start": start, "end": end,
                 "unbalance_kg_m": unbalance if parameter == "speed" else None,
                 "speed_rad_s": speed if parameter == "unbalance" else None,
                 "station": unb.station, "phase_rad": phase, "cells": cells,
                 "cutoff_factor": cutoff_factor, "tolerance": tolerance.to_dict(),
                 "cavitation_pressure_pa": cavitation_pressure,
                 "parameter_scale": settings.parameter_scale}
-    meta = {"case": case, "parameter": parameter, "problem": "machine", "identity": identity,
+    if given.changes:
+        identity["changes"] = given.to_dict()["changes"]
+    meta = {"case": req.name, "parameter": parameter, "problem": "machine", "identity": identity,
             "input": ms.to_dict(), "settings": settings.to_dict(),
             "tolerance": tolerance.to_dict(), "bearings": [b.bearing.name for b in ms.blocks],
             "clearances_m": [b.clearance for b in ms.blocks],
@@ -273,14 +279,15 @@ def bearing_branch(case: str, amount: float, start: float, end: float, *,
     return _run(problem, y_start, start, end, settings, meta, checkpoint, resume, progress)
 
 
-def machine_linear_response(case: str, unbalance: float, speeds, station="impeller",
+def machine_linear_response(case, unbalance: float, speeds, station="impeller",
                             phase: float = 0.0, cavitation_pressure: float | None = None,
                             inlet=None):
     """The linear synchronous unbalance response of machine `case` (pad-DOF model,
     `tpjb.linear.padded_system.unbalance_response_pad_dofs`, full FE rotor, with the pads' own
     weight in the bearing statics as the transient has it): an `UnbalanceResponse` at `speeds`
     [rad/s]; its journal phasors relative to the housing are the small-amplitude limit the branch
-    is compared with. cavitation_pressure, inlet: the what-ifs of `machine_runs.machine_case`."""
+    is compared with. `case`: a case or a run request; cavitation_pressure, inlet: the what-ifs of
+    `machine_runs.machine_case`."""
     from tpjb.linear.machine_statics import GRAVITY
     from tpjb.linear.padded_system import BearingModels, unbalance_response_pad_dofs
     from tpjb.linear.statespace import unbalance_at

@@ -25,6 +25,7 @@ from tpjb.nonlinear.errors import SimulationError
 from tpjb.nonlinear.machine_system import DEFAULT_CUTOFF_FACTOR
 from tpjb.reference.units import RPM
 from tpjb.validation.pipeline.machine_runs import machine_equilibrium, machine_system
+from tpjb.validation.pipeline.request import as_request
 
 MODES_CUTOFF_FACTOR = DEFAULT_CUTOFF_FACTOR
 
@@ -38,16 +39,16 @@ def rightmost_mode(ms, y) -> tuple[complex, np.ndarray]:
     return complex(lam[k]), vec[:, k]
 
 
-def transient_mode(case: str, speed: float, cavitation_pressure: float | None = None):
+def transient_mode(case, speed: float, cavitation_pressure: float | None = None):
     """(system, equilibrium state, eigenvalue, eigenvector) of the rightmost oscillatory
     eigenvalue of the transient's Jacobian at its Newton equilibrium at `speed` [rad/s]
-    (cavitation_pressure [Pa, gauge]: the `machine_runs.machine_case` what-if)."""
-    ms = machine_system(case, speed, cutoff_factor=MODES_CUTOFF_FACTOR,
-                        cavitation_pressure=cavitation_pressure)
-    y, info = machine_equilibrium(case, speed, cutoff_factor=MODES_CUTOFF_FACTOR,
-                                  cavitation_pressure=cavitation_pressure)
+    (`case`: a case or a run request; cavitation_pressure [Pa, gauge]: the
+    `machine_runs.machine_case` what-if)."""
+    req = as_request(case, cavitation_pressure)
+    ms = machine_system(req, speed, cutoff_factor=MODES_CUTOFF_FACTOR)
+    y, info = machine_equilibrium(req, speed, cutoff_factor=MODES_CUTOFF_FACTOR)
     if not (info["converged"] and info["method"].startswith("Newton")):
-        raise SimulationError(f"{case} at {speed / RPM:.0f} rpm: the Newton statics of the "
+        raise SimulationError(f"{req.name} at {speed / RPM:.0f} rpm: the Newton statics of the "
                               f"machine did not converge ({info['method']}), so its modes are "
                               "not defined; try a nearer speed or check the case's bearings")
     lam, vec = rightmost_mode(ms, y)

@@ -5,8 +5,14 @@ Newton on the transient's own statics (`tpjb.linear.machine_statics`) from the l
 (`machine_linear_start`), with a damped settle of the transient only where Newton fails
 (`machine_equilibrium`). A ramp (`startup_run`) applies the unbalance at the start speed; a
 constant-speed run (`steady_run`) starts on the linear synchronous orbit about the equilibrium, or
-at rest. A case's film cavitation pressure can be replaced for a what-if
-(`what_if.cavitation_change`), and so can its leading-edge inlet (`inlet`, `what_if.inlet_change`).
+at rest.
+
+Every function takes a run request (`request.RunRequest`: the case and its changes, e.g. another
+film cavitation pressure or leading-edge inlet, parsed and applied once) or a case name or path,
+which becomes a request at the boundary (`request.as_request`); a run passes its request down
+whole, so the case is loaded once per request. The keywords `cavitation_pressure` [Pa, gauge] and
+`inlet` (`tpjb.nonlinear.bearing.Inlet`) remain as shorthands: they append a `CavitationPressure`
+/ `InletOverride` change.
 
     machine_case(case, cavitation_pressure=None, inlet=None) -> MachineCase
     machine_system(case, speed, unbalances=(), cells=None, cutoff_factor=..., cavitation_pressure=None,
@@ -19,7 +25,6 @@ at rest. A case's film cavitation pressure can be replaced for a what-if
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
@@ -28,7 +33,7 @@ from tpjb.linear.machine_statics import solve_machine_statics
 from tpjb.linear.statespace import unbalance_at
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.integrate import Tolerance
-from tpjb.validation.pipeline.what_if import cavitation_change, inlet_change, with_bearings
+from tpjb.validation.pipeline.request import RunRequest, as_request
 
 MACHINE_TOLERANCE = Tolerance(rtol=1e-4, h_max_fraction=1.0 / 100.0)
 # Modal cut-off of the validation-side machine runs (startup, simulate), as a multiple of the top
@@ -41,30 +46,26 @@ MACHINE_CUTOFF_FACTOR = 40.0
 _MEQ_CACHE: dict = {}
 
 
-def machine_case(case: str, cavitation_pressure: float | None = None, inlet=None):
-    """The MachineCase of a machine case file (kind = 'machine'); `cavitation_pressure` [Pa, gauge,
-    <= 0], if given, replaces every bearing's p_cav (a what-if on the case's oil film: e.g. pad
-    edges at ambient pressure and cavitation at absolute zero, -101325 Pa); `inlet`
-    (`tpjb.nonlinear.bearing.Inlet`), if given, replaces every bearing's leading-edge inlet (e.g.
-    Inlet(): every pad edge at gauge 0)."""
-    from tpjb.reference import cases
-
-    c = cases.load(case)
+def machine_case(case: str | RunRequest, cavitation_pressure: float | None = None, inlet=None):
+    """The MachineCase of a machine case (kind = 'machine') with the request's changes applied
+    (`RunRequest.changed`); `cavitation_pressure` [Pa, gauge, <= 0], if given, replaces every
+    bearing's p_cav (a what-if on the case's oil film: e.g. pad edges at ambient pressure and
+    cavitation at absolute zero, -101325 Pa); `inlet` (`tpjb.nonlinear.bearing.Inlet`), if given,
+    replaces every bearing's leading-edge inlet (e.g. Inlet(): every pad edge at gauge 0)."""
+    req = as_request(case, cavitation_pressure, inlet)
+    c = req.changed
     if not hasattr(c, "machine"):
-        raise InputError("case", case, "a machine case (kind = 'machine'), e.g. compressor_original")
-    if cavitation_pressure is not None:
-        c = dataclasses.replace(c, machine=with_bearings(
-            c.machine, cavitation_change(float(cavitation_pressure))))
-    if inlet is not None:
-        c = dataclasses.replace(c, machine=with_bearings(c.machine, inlet_change(inlet)))
+        raise InputError("case", req.name, "a machine case (kind = 'machine'), e.g. "
+                         "compressor_original")
     return c
 
 
-def machine_system(case: str, speed, unbalances=(), cells: int | None = None,
+def machine_system(case: str | RunRequest, speed, unbalances=(), cells: int | None = None,
                    cutoff_factor: float = MACHINE_CUTOFF_FACTOR,
                    cavitation_pressure: float | None = None, inlet=None):
-    """MachineSystem of a machine case; speed [rad/s] or a ramp (omega_0, omega_1, alpha); modes
-    kept up to cutoff_factor x the top speed; cavitation_pressure, inlet: see `machine_case`."""
+    """MachineSystem of a machine case or run request; speed [rad/s] or a ramp (omega_0, omega_1,
+    alpha); modes kept up to cutoff_factor x the top speed; cavitation_pressure, inlet: see
+    `machine_case`."""
     from tpjb.nonlinear.machine_system import MachineSystem
 
     top = float(np.max(np.atleast_1d(speed)[:2]))
@@ -125,7 +126,7 @@ def machine_linear_start(ms, speed: float) -> np.ndarray | None:
     return y
 
 
-def machine_equilibrium(case: str, speed: float, cells: int | None = None,
+def machine_equilibrium(case: str | RunRequest, speed: float, cells: int | None = None,
                         settle_tol: float = 1e-5, max_time: float = 3.0,
                         top_speed: float | None = None,
                         cutoff_factor: float = MACHINE_CUTOFF_FACTOR,
@@ -144,19 +145,19 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
     `info["converged"]` says whether either did. `top_speed` and `cutoff_factor` set the modal
     cut-off (cutoff_factor x top speed), so that the state vector matches the run's; the settle
     runs on the integrator path `integrator`; cavitation_pressure, inlet: see `machine_case`.
-    Cached per (case, speed, cells, top_speed, cutoff_factor, max_time, cavitation_pressure,
-    integrator, inlet)."""
+    Cached per (request: case and changes, speed, cells, top_speed, cutoff_factor, max_time,
+    integrator)."""
     from tpjb.nonlinear.runs import run_machine
 
-    key = (case, speed, cells, top_speed, cutoff_factor, max_time, cavitation_pressure, integrator,
-           inlet)
+    req = as_request(case, cavitation_pressure, inlet)
+    key = (req, speed, cells, top_speed, cutoff_factor, max_time, integrator)
     if key in _MEQ_CACHE:
         y, info = _MEQ_CACHE[key]
         return y.copy(), dict(info)
     cutoff_speed = speed if top_speed is None else top_speed
     from tpjb.nonlinear.machine_system import MachineSystem
 
-    mach = machine_case(case, cavitation_pressure, inlet).machine
+    mach = machine_case(req).machine
     ms = MachineSystem(mach, speed, cells=cells, cutoff=cutoff_factor * cutoff_speed)
     y = machine_linear_start(ms, speed)
     start = "linear statics" if y is not None else "centred rotor"
@@ -198,6 +199,14 @@ def machine_equilibrium(case: str, speed: float, cells: int | None = None,
     return y, info
 
 
+def _case_metadata(req: RunRequest) -> dict:
+    """{"case": the case as given} and, for a request with changes, {"changes": their dicts}."""
+    out = {"case": req.name}
+    if req.changes:
+        out["changes"] = req.to_dict()["changes"]
+    return out
+
+
 def _run_recorded(ms, y0, t_end: float, metadata: dict, **kwargs):
     """run_machine with `metadata` added to the result, also to the partial result of a run that
     stops (SimulationError), so that a stopped run's file still says how it was started."""
@@ -214,7 +223,7 @@ def _run_recorded(ms, y0, t_end: float, metadata: dict, **kwargs):
     return r
 
 
-def startup_run(case: str, unbalance: float, start: float, end: float, rate: float,
+def startup_run(case: str | RunRequest, unbalance: float, start: float, end: float, rate: float,
                 station="impeller", cells: int | None = None, progress: bool = False,
                 checkpoint: str | None = None, settle_time: float = 3.0,
                 resume: bool = False, cavitation_pressure: float | None = None,
@@ -223,30 +232,30 @@ def startup_run(case: str, unbalance: float, start: float, end: float, rate: flo
     from the static equilibrium at the start speed (a run-up, end > start: the unbalance applied
     at the start speed; a run-down, end < start: from the linear synchronous orbit there,
     `_run_down_start`); `checkpoint` is written as the run goes and,
-    with `resume`, an existing one is continued; cavitation_pressure: see `machine_case`; modes
+    with `resume`, an existing one is continued; `case` a run request or a case (loaded once);
+    cavitation_pressure: see `machine_case`; modes
     kept up to cutoff_factor x the top speed; the integrator path `integrator`
     (`tpjb.nonlinear.integrate.INTEGRATORS`). Returns a MachineResult."""
-    c = machine_case(case)
+    req = as_request(case, cavitation_pressure)
+    c = machine_case(req)
     unb = (unbalance_at(c.machine, station, unbalance),) if unbalance > 0 else ()
-    y0, info = machine_equilibrium(case, start, cells, top_speed=max(start, end),
+    y0, info = machine_equilibrium(req, start, cells, top_speed=max(start, end),
                                    max_time=settle_time, cutoff_factor=cutoff_factor,
-                                   cavitation_pressure=cavitation_pressure, integrator=integrator)
+                                   integrator=integrator)
     rate = math.copysign(abs(rate), end - start)      # a run-down ramps at a negative rate
-    ms = machine_system(case, (start, end, rate), unb, cells, cutoff_factor, cavitation_pressure)
+    ms = machine_system(req, (start, end, rate), unb, cells, cutoff_factor)
     if end < start and unb:
-        y0 = _run_down_start(case, unb, start, cells, cutoff_factor, cavitation_pressure, y0,
-                             info)
+        y0 = _run_down_start(req, unb, start, cells, cutoff_factor, y0, info)
     t_end = abs(end - start) / abs(rate)
     # records every 1/8 top-speed period (the per-revolution statistics see every step);
     # checkpoints after each twentieth of the ramp
-    return _run_recorded(ms, y0, t_end, {"initial_state": info, "case": case},
+    return _run_recorded(ms, y0, t_end, {"initial_state": info, **_case_metadata(req)},
                          tolerance=MACHINE_TOLERANCE, dt_out=2 * math.pi / max(start, end) / 8,
                          chunks=20, progress=progress, checkpoint=checkpoint, resume=resume,
                          integrator=integrator)
 
 
-def _run_down_start(case, unb, start, cells, cutoff_factor, cavitation_pressure, y_eq,
-                    info) -> np.ndarray:
+def _run_down_start(req, unb, start, cells, cutoff_factor, y_eq, info) -> np.ndarray:
     """Start state of a falling ramp (run-down): the linear steady synchronous state about the
     static equilibrium at the start speed (`machine_statics.synchronous_state`), so that the run
     begins on the linearised machine's orbit at the top speed, as a machine running there would,
@@ -255,8 +264,8 @@ def _run_down_start(case, unb, start, cells, cutoff_factor, cavitation_pressure,
     from tpjb.linear.machine_statics import synchronous_state
 
     # at constant start speed, the top of a run-down: the same modal cut-off as the ramp's
-    ms = machine_system(case, start, unb, cells, cutoff_factor, cavitation_pressure)
-    balanced = machine_system(case, start, (), cells, cutoff_factor, cavitation_pressure)
+    ms = machine_system(req, start, unb, cells, cutoff_factor)
+    balanced = machine_system(req, start, (), cells, cutoff_factor)
     ys = synchronous_state(ms, balanced, y_eq)
     if ms.rhs_into(0.0, ys, np.empty_like(ys)) == 0:
         info["start"] = "linear steady synchronous state about the static equilibrium (run-down)"
@@ -265,7 +274,7 @@ def _run_down_start(case, unb, start, cells, cutoff_factor, cavitation_pressure,
     return y_eq
 
 
-def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
+def steady_run(case: str | RunRequest, unbalance: float, speed: float, revolutions: int = 40,
                station="impeller", cells: int | None = None, progress: bool = False,
                cutoff_factor: float = MACHINE_CUTOFF_FACTOR, settle_time: float = 3.0,
                start: str = "synchronous", cavitation_pressure: float | None = None,
@@ -281,16 +290,15 @@ def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
 
     if start not in ("synchronous", "rest"):
         raise InputError("start", start, "'synchronous' or 'rest'")
-    c = machine_case(case)
+    req = as_request(case, cavitation_pressure, inlet)
+    c = machine_case(req)
     unb = (unbalance_at(c.machine, station, unbalance),) if unbalance > 0 else ()
-    y0, info = machine_equilibrium(case, speed, cells, cutoff_factor=cutoff_factor,
-                                   max_time=settle_time, cavitation_pressure=cavitation_pressure,
-                                   integrator=integrator, inlet=inlet)
-    ms = machine_system(case, speed, unb, cells, cutoff_factor, cavitation_pressure, inlet)
+    y0, info = machine_equilibrium(req, speed, cells, cutoff_factor=cutoff_factor,
+                                   max_time=settle_time, integrator=integrator)
+    ms = machine_system(req, speed, unb, cells, cutoff_factor)
     info["start"] = "rest (static equilibrium, unbalance applied at t = 0)"
     if start == "synchronous" and unb:
-        balanced = machine_system(case, speed, (), cells, cutoff_factor, cavitation_pressure,
-                                  inlet)
+        balanced = machine_system(req, speed, (), cells, cutoff_factor)
         ys = synchronous_state(ms, balanced, y0)
         if ms.rhs_into(0.0, ys, np.empty_like(ys)) == 0:
             y0 = ys
@@ -298,6 +306,6 @@ def steady_run(case: str, unbalance: float, speed: float, revolutions: int = 40,
         else:
             info["start"] += " (the linear synchronous state puts a film at h <= 0)"
     T = 2 * math.pi / speed
-    return _run_recorded(ms, y0, revolutions * T, {"initial_state": info, "case": case},
+    return _run_recorded(ms, y0, revolutions * T, {"initial_state": info, **_case_metadata(req)},
                          tolerance=MACHINE_TOLERANCE, dt_out=T / 64, chunks=revolutions,
                          progress=progress, integrator=integrator)

@@ -278,7 +278,7 @@ class RunRequest:
 
     def write_toml(self, folder: str | Path) -> str:
         """Write the serialised form into `folder`; the path of the case file."""
-        from tpjb.validation.sweep.toml_text import dumps
+        from tpjb.validation.pipeline.toml_text import dumps
 
         docs = self.toml_documents(folder)
         for name, doc in docs.items():

@@ -42,6 +42,7 @@ from tpjb.nonlinear.machine_system import MP_PAD_G
 from tpjb.reference.units import OZ_IN, RPM
 from tpjb.validation.pipeline.machine_runs import (machine_case, machine_equilibrium,
                                                    machine_system, steady_run)
+from tpjb.validation.pipeline.request import as_request
 
 
 def synchronous_comparison(speed: float, amount: float = 2 * OZ_IN,
@@ -51,15 +52,15 @@ def synchronous_comparison(speed: float, amount: float = 2 * OZ_IN,
     """Per bearing (rows, module docstring): transient vs linear synchronous journal response at
     `speed` [rad/s] for an impeller unbalance `amount` [kg m]; the transient runs at least
     `run_time` [s] (and 20 revolutions) with its modes cut at `cutoff_factor` x the speed;
+    `case`: a case or a run request (`request.RunRequest`, loaded once for both routes);
     cavitation_pressure, inlet: the `machine_runs.machine_case` what-ifs, applied to both routes."""
-    p_cav = cavitation_pressure
-    y0, _ = machine_equilibrium(case, speed, cutoff_factor=cutoff_factor, cavitation_pressure=p_cav,
-                                inlet=inlet)
-    quiet = machine_system(case, speed, (), None, cutoff_factor, p_cav, inlet)
+    req = as_request(case, cavitation_pressure, inlet)
+    y0, _ = machine_equilibrium(req, speed, cutoff_factor=cutoff_factor)
+    quiet = machine_system(req, speed, (), None, cutoff_factor)
     quiet.rhs(0.0, y0)
     loads = [-blk.force[:2].copy() for blk in quiet.blocks]
     journals = quiet.journal_positions(y0)
-    mc = machine_case(case, p_cav, inlet)
+    mc = machine_case(req)
     mach = mc.machine
     g_pad = float(quiet.mp[MP_PAD_G])             # the pads' own weight, as in the transient
     points = [bearing_coefficients(sup.bearing, speed, w, pad_gravity=g_pad)
@@ -67,14 +68,13 @@ def synchronous_comparison(speed: float, amount: float = 2 * OZ_IN,
     unb = unbalance_at(mach, "impeller", amount)
     lin = unbalance_response(mach, [unb], [speed],
                              impedance=lambda w: [p.full.reduced_impedance(w) for p in points])
-    forced = machine_system(case, speed, (unb,), None, cutoff_factor, p_cav, inlet)
+    forced = machine_system(req, speed, (unb,), None, cutoff_factor)
     jac_y = (quiet.journal_positions(synchronous_state(forced, quiet, y0)) - journals
              - 1j * (quiet.journal_positions(synchronous_state(forced, quiet, y0,
                                                                0.5 * math.pi / speed))
                      - journals))
     revs = max(20, int(run_time * speed / (2 * math.pi)))
-    r = steady_run(case, amount, speed, revs, cutoff_factor=cutoff_factor,
-                   cavitation_pressure=p_cav, inlet=inlet)
+    r = steady_run(req, amount, speed, revs, cutoff_factor=cutoff_factor)
     s = 64
     ph = np.exp(-1j * speed * r.t[-s:])
     ph0 = np.exp(-1j * speed * r.t[-2 * s:-s])

@@ -3,8 +3,7 @@
 | module            | job |
 |-------------------|-----|
 | `space`           | the design-space file: base machine, varied bearings, axes -> the grid of `Design`s |
-| `toml_text`       | TOML text of a parsed document (a design's case file is written with it) |
-| `variant`         | design + base machine -> one self-contained case file, read and checked by the case parser |
+| `variant`         | design + base machine -> one self-contained case file (written by `pipeline.toml_text`), read and checked by the case parser; its run request |
 | `settings`        | what the two stages compute, as the space file gives it: `ScreenSettings`, `StartupSettings` |
 | `linear_stage`    | stage 1, (design, case) -> `LinearRecord`: equilibria, min film, power loss, least log decrement, unbalance response |
 | `nonlinear_stage` | stage 2, (design, case) -> `StartupRecord`: startup ramps, pivot loads, unloading, jumps, film |

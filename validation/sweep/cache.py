@@ -28,7 +28,7 @@ from tpjb.validation.pipeline.store import code_version as _code_version
 
 # the sweep's own modules that build a design's case and compute its record (the space parser,
 # engine, ranking and table do not: a design's content reaches the key through its case file)
-SWEEP_FILES = ("toml_text.py", "variant.py", "settings.py", "linear_stage.py", "nonlinear_stage.py")
+SWEEP_FILES = ("variant.py", "settings.py", "linear_stage.py", "nonlinear_stage.py")
 
 
 def code_version() -> str:

@@ -2,7 +2,8 @@
 
 For each unbalance amount of the settings, a speed ramp start -> end at `rate` with the unbalance
 at `station`, from the static equilibrium at the start speed (`tpjb.validation.pipeline.
-machine_runs.startup_run` on the design's case file, `variant.variant_case`). Per run and bearing,
+machine_runs.startup_run` on the run request of the design's case file, parsed once per design).
+Per run and bearing,
 from the per-revolution statistics (`tpjb.nonlinear.results.speed_response`, every integration
 step counted):
 
@@ -110,18 +111,19 @@ def _tuples(v):
 
 def startup_stage(design, case) -> StartupRecord:
     """Stage 2 for `design` (a `space.Design`) on `case` (a `run.SweepCase`)."""
-    from tpjb.reference import cases
+    from tpjb.validation.pipeline.request import RunRequest
     from tpjb.validation.sweep.variant import design_error, variant_file
 
     t0 = time.perf_counter()
     s = case.startup
     with variant_file(case.text_of(design)) as path:
         try:
-            names = tuple(sup.name for sup in cases.load(path).machine.bearings)
+            req = RunRequest.load(path)         # the design's case, parsed once for every run
+            names = tuple(sup.name for sup in req.changed.machine.bearings)
         except InputError as exc:     # the case parser rejects the design
             rec = StartupRecord(design=design.id, status="invalid", reason=design_error(exc))
             return replace(rec, seconds=float(time.perf_counter() - t0))
-        runs = tuple(_run(path, a, s, _checkpoint(s, case.key_of(design, "startup"), a))
+        runs = tuple(_run(req, a, s, _checkpoint(s, case.key_of(design, "startup"), a))
                      for a in s.amounts)
     rec = summarise(design.id, names, runs)
     return replace(rec, seconds=float(time.perf_counter() - t0))
@@ -134,12 +136,12 @@ def _checkpoint(s: StartupSettings, key: str, amount: float) -> str | None:
     return os.path.join(s.checkpoint_dir, f"{key[:24]}_{amount:.6e}.npz")
 
 
-def _run(path: str, amount: float, s: StartupSettings, checkpoint: str | None) -> RunRecord:
+def _run(req, amount: float, s: StartupSettings, checkpoint: str | None) -> RunRecord:
     from tpjb.validation.pipeline.machine_runs import startup_run
 
     rate = math.copysign(s.rate, s.end - s.start)
     try:
-        r = startup_run(path, amount, s.start, s.end, rate, station=s.station, cells=s.cells,
+        r = startup_run(req, amount, s.start, s.end, rate, station=s.station, cells=s.cells,
                         settle_time=s.settle_time, checkpoint=checkpoint, resume=s.resume)
     except SimulationError as exc:
         part = exc.partial if exc.partial is not None and hasattr(exc.partial, "rev_time") else None

@@ -5,6 +5,9 @@ self-contained case file that the project's own parser reads and checks.
     variant_document(design, base) -> dict     that document with the design's inputs set
     variant_text(design, base) -> str          its TOML text (`toml_text.dumps`)
     check_design(design, base) -> str          '' if the case parser accepts it, else its message
+    variant_request(text)                      context manager: the run request of that text
+                                               (`tpjb.validation.pipeline.request.RunRequest`,
+                                               parsed once, on a temporary file)
     variant_case(design, base)                 context manager: (MachineCase, path of the file)
 
 Flattening. A machine case that names a bearing file ([machine] bearing_file) and may extend
@@ -40,7 +43,7 @@ from pathlib import Path
 from tpjb.nonlinear.errors import InputError
 from tpjb.nonlinear.pivot_laws import law_of
 from tpjb.validation.sweep.space import PARAMETERS, Design
-from tpjb.validation.sweep.toml_text import dumps
+from tpjb.validation.pipeline.toml_text import dumps
 
 SOURCE = "sweep design input (replaces the base case's value)"
 _ANNOTATIONS = {"kind", "source", "note", "notes"}
@@ -141,13 +144,22 @@ def variant_file(text: str):
 
 
 @contextlib.contextmanager
+def variant_request(text: str):
+    """The run request (`tpjb.validation.pipeline.request.RunRequest`) of the case file `text`,
+    parsed once, valid inside the `with` block (its case is a temporary file); an InputError of
+    the parser (pads that overlap, a taper too long, ...) propagates."""
+    from tpjb.validation.pipeline.request import RunRequest
+
+    with variant_file(text) as path:
+        yield RunRequest.load(path)
+
+
+@contextlib.contextmanager
 def variant_case(design: Design, base: BaseMachine, text: str | None = None):
     """(MachineCase, path) of the design's case file, valid inside the `with` block; an
     InputError of the parser (pads that overlap, a taper too long, ...) propagates."""
-    from tpjb.reference import cases
-
-    with variant_file(variant_text(design, base) if text is None else text) as path:
-        yield cases.load(path), path
+    with variant_request(variant_text(design, base) if text is None else text) as req:
+        yield req.changed, req.case
 
 
 def check_design(design: Design, base: BaseMachine) -> str:

@@ -8,7 +8,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from tpjb.reference import cases
-from tpjb.validation.sweep.toml_text import dumps
+from tpjb.validation.pipeline.toml_text import dumps
 
 
 def test_every_builtin_case_reads_back_equal():

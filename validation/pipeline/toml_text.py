@@ -11,8 +11,9 @@ of plain values are written inline, as case files write them. Strings are TOML b
 \\, " and control characters escaped; floats are written by `repr` (shortest text that reads back to
 the same float; inf and nan as TOML's inf and nan).
 
-Used by the sweep to write a design's self-contained machine case (`variant`): the file the
-pipeline loads is then exactly the document the sweep built and hashed.
+Used to write the serialised form of a run request (`request.RunRequest.write_toml`) and by the
+sweep to write a design's self-contained machine case (`tpjb.validation.sweep.variant`): the file
+the pipeline loads is then exactly the document the sweep built and hashed.
 """
 
 from __future__ import annotations
