@@ -1,8 +1,9 @@
 """What-if changes of a case's machine: the same machine with some bearing models changed.
 
 A change is a function Bearing -> Bearing (a `dataclasses.replace` of the inputs it alters);
-`with_bearings` applies one to the bearing models of chosen supports. The machine runs
-(`machine_runs.machine_case(..., cavitation_pressure)`) and the stability studies use them.
+`with_bearings` applies one to the bearing models of chosen supports. The run request's changes
+(`request.CavitationPressure`, `request.InletOverride`: what the machine runs' `cavitation_pressure`
+and `inlet` keywords become) and the stability studies use them.
 
     with_bearings(machine, change, names=None) -> Machine
     cavitation_change(p_cav) -> change        film cavitation pressure p_cav [Pa, gauge]
