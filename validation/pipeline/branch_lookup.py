@@ -7,7 +7,8 @@ from folds of the branch where one exists instead of from a ramp.
 
 A file matches when it is a branch in speed of the same case (path or name: compared by the file
 stem, as the result store canonicalises case paths), at the same unbalance [kg m] (to 1e-9
-relative) and station index, with no what-if cavitation pressure, its status "finished" and its
+relative) and station index, with no what-if cavitation pressure and no run-request changes
+(`request.RunRequest`: the case file as it is), its status "finished" and its
 range covering [start, end] [rad/s] (to 1e-9 relative). Unreadable files are skipped.
 """
 
@@ -29,7 +30,7 @@ def _matches(identity: dict, case, unbalance: float, station: int, start: float,
     return (identity.get("parameter") == "speed" and _stem(identity.get("case")) == _stem(case)
             and u is not None and math.isclose(float(u), unbalance, rel_tol=1e-9)
             and int(identity.get("station", -1)) == int(station)
-            and identity.get("cavitation_pressure_pa") is None
+            and identity.get("cavitation_pressure_pa") is None and not identity.get("changes")
             and lo is not None and hi is not None
             and float(lo) <= start * (1 + 1e-9) and float(hi) >= end * (1 - 1e-9))
 

@@ -331,6 +331,7 @@ def test_find_branch_matches_the_identity(tmp_path, folded_branch):
 
     write("other_unbalance.npz", unbalance_kg_m=LEVELS[0])
     write("what_if.npz", cavitation_pressure_pa=-1e5)
+    write("model_option.npz", changes=[{"kind": "model", "key": "film", "value": "literal"}])
     write("short_range.npz", end=0.5 * HI)
     assert find_branch(tmp_path, "compressor_original", LEVELS[-1], 7, LO, HI) is None
     write("match.npz", case="/somewhere/compressor_original.toml")
