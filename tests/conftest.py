@@ -8,17 +8,22 @@ cannot import each other: what two folders share is a fixture here).
     CliOutcome.check(allowed, prefix)   the command line's contract: the exit status is one of
                                 `allowed`; status 2 (refused) prints exactly one stderr line that
                                 starts with `prefix`; status 0 prints nothing on stderr
-    fixtures: `cli_outcome` (session) -> run_cli, `wall_budget_cm` (session) -> wall_budget
+    reference_rhs(system, t, y) -> dy/dt of a bearing-only `BearingSystem` assembled with the
+                                NumPy film oracle, pivot and pad references (static and rotating load)
+    fixtures: `cli_outcome` (session) -> run_cli, `wall_budget_cm` (session) -> wall_budget,
+              `reference_bearing_rhs` (session) -> reference_rhs
 """
 
 from __future__ import annotations
 
 import contextlib
 import io
+import math
 import signal
 import time
 from dataclasses import dataclass
 
+import numpy as np
 import pytest
 
 
@@ -81,3 +86,42 @@ def cli_outcome():
 def wall_budget_cm():
     """`wall_budget` (module docstring), for tests in any folder."""
     return wall_budget
+
+
+def reference_rhs(system, t, y):
+    """dy/dt of a bearing-only `BearingSystem` assembled with the NumPy film oracle, pivot and pad
+    reference implementations: pad rows [x_dot, delta_dot, x_ddot, delta_ddot], journal rows
+    [x_dot, y_dot, (F_film + W + F_u (cos psi, sin psi)) / m] with psi = rotation Omega t + psi_0."""
+    from tpjb.nonlinear.film_numpy import pad_film_numpy
+    from tpjb.nonlinear.pad import pad_accelerations_reference, pad_inertia
+    from tpjb.nonlinear.pivot import pivot_parameters
+
+    b = system.bearing
+    n = b.n_pads
+    pads = y[4:].reshape(n, 4)
+    law, coeff = pivot_parameters(b.pivot)
+    pad = pad_inertia(b)
+    fx = fy = 0.0
+    dy = np.zeros_like(y)
+    for k in range(n):
+        f = pad_film_numpy(b, k, system.block.cells, system.speed, y[:4], pads[k])
+        fx += f["Fx"]
+        fy += f["Fy"]
+        phi = b.pivot_angles_rad[k]
+        # pad weight: like an upward housing acceleration g_p (system docstring)
+        xdd, ddd = pad_accelerations_reference(f["Fr"], f["M"], pads[k, 0],
+                                               system.pad_gravity * math.sin(phi), pad.mass,
+                                               pad.inertia_eff, law, coeff, 0)
+        dy[4 + 4 * k: 8 + 4 * k] = [pads[k, 2], pads[k, 3], xdd, ddd]
+    psi = b.rotation * system.speed * t + system.rotating_phase
+    m = system.journal_mass
+    dy[:4] = [y[2], y[3], (fx + system.static_load[0] + system.rotating_load * math.cos(psi)) / m,
+              (fy + system.static_load[1] + system.rotating_load * math.sin(psi)) / m]
+    return dy
+
+
+@pytest.fixture(scope="session")
+def reference_bearing_rhs():
+    """`reference_rhs` (module docstring): the independent bearing-only assembly that
+    tests/nonlinear/test_system.py and tests/linear/test_inlet_linear.py compare the rhs with."""
+    return reference_rhs

@@ -24,9 +24,7 @@ from tpjb.linear.bearing_model import BearingForceModel
 from tpjb.linear.equilibrium import solve_equilibrium
 from tpjb.nonlinear import film
 from tpjb.nonlinear.bearing import Bearing, Inlet, Lubricant, Pivot
-from tpjb.nonlinear.film_numpy import pad_film_numpy
-from tpjb.nonlinear.pad import pad_accelerations_reference, pad_inertia
-from tpjb.nonlinear.pivot import pivot_parameters
+from tpjb.nonlinear.pad import pad_inertia
 from tpjb.nonlinear.system import BearingSystem, _bearing_dict
 from tpjb.reference.units import INCH, LBF, PSI, RPM
 
@@ -50,30 +48,8 @@ def unloaded(**kw) -> Bearing:
 W = (0.0, -1000 * LBF)
 
 
-def reference_rhs(system, t, y):
-    """dy/dt from the NumPy film oracle, pivot and pad references (as tests/nonlinear/test_system)."""
-    b = system.bearing
-    n = b.n_pads
-    pads = y[4:].reshape(n, 4)
-    law, coeff = pivot_parameters(b.pivot)
-    pad = pad_inertia(b)
-    fx = fy = 0.0
-    dy = np.zeros_like(y)
-    for k in range(n):
-        f = pad_film_numpy(b, k, system.block.cells, system.speed, y[:4], pads[k])
-        fx += f["Fx"]
-        fy += f["Fy"]
-        xdd, ddd = pad_accelerations_reference(
-            f["Fr"], f["M"], pads[k, 0], system.pad_gravity * math.sin(b.pivot_angles_rad[k]),
-            pad.mass, pad.inertia_eff, law, coeff, 0)
-        dy[4 + 4 * k: 8 + 4 * k] = [pads[k, 2], pads[k, 3], xdd, ddd]
-    m = system.journal_mass
-    dy[:4] = [y[2], y[3], (fx + system.static_load[0]) / m, (fy + system.static_load[1]) / m]
-    return dy
-
-
 @pytest.mark.parametrize("rotation", [1, -1])
-def test_rhs_with_inlet_matches_numpy_assembly(rotation):
+def test_rhs_with_inlet_matches_numpy_assembly(rotation, reference_bearing_rhs):
     system = BearingSystem(unloaded(rotation=rotation), 450.0, W, SPEED)
     rng = np.random.default_rng(4)
     y = np.zeros(system.layout.size)
@@ -82,7 +58,7 @@ def test_rhs_with_inlet_matches_numpy_assembly(rotation):
     pads[:, 0] = rng.uniform(0.0, 0.05, 4) * C
     pads[:, 1] = rng.uniform(-0.2, 0.2, 4) * C / system.block.film.arm
     pads[:, 3] = rng.uniform(-0.05, 0.05, 4)
-    dy, ref = system.rhs(0.0, y), reference_rhs(system, 0.0, y)
+    dy, ref = system.rhs(0.0, y), reference_bearing_rhs(system, 0.0, y)
     # the same discrete equations by two routes: ~1e-9 of each component's scale (test_system)
     assert np.allclose(dy, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
     # and the inlet does act: without it the film forces differ

@@ -8,8 +8,6 @@ import pytest
 
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.errors import InputError
-from tpjb.nonlinear.film_numpy import pad_film_numpy
-from tpjb.nonlinear.pad import pad_accelerations_reference, pad_inertia
 from tpjb.nonlinear.pivot import pivot_force_reference, pivot_parameters
 from tpjb.nonlinear.system import (BearingSystem, bearing_jacobian, bearing_time_derivative)
 from tpjb.reference.units import INCH
@@ -38,41 +36,15 @@ def a_state(system, rng):
     return y
 
 
-def reference_rhs(system, t, y):
-    """dy/dt assembled with the NumPy film oracle, pivot and pad reference implementations."""
-    b = system.bearing
-    n = b.n_pads
-    pads = y[4:].reshape(n, 4)
-    law, coeff = pivot_parameters(b.pivot)
-    pad = pad_inertia(b)
-    fx = fy = 0.0
-    dy = np.zeros_like(y)
-    for k in range(n):
-        f = pad_film_numpy(b, k, system.block.cells, system.speed, y[:4], pads[k])
-        fx += f["Fx"]
-        fy += f["Fy"]
-        phi = b.pivot_angles_rad[k]
-        # pad weight: like an upward housing acceleration g_p (system docstring)
-        xdd, ddd = pad_accelerations_reference(f["Fr"], f["M"], pads[k, 0],
-                                               system.pad_gravity * math.sin(phi), pad.mass,
-                                               pad.inertia_eff, law, coeff, 0)
-        dy[4 + 4 * k: 8 + 4 * k] = [pads[k, 2], pads[k, 3], xdd, ddd]
-    psi = b.rotation * system.speed * t + system.rotating_phase
-    m = system.journal_mass
-    dy[:4] = [y[2], y[3], (fx + system.static_load[0] + system.rotating_load * math.cos(psi)) / m,
-              (fy + system.static_load[1] + system.rotating_load * math.sin(psi)) / m]
-    return dy
-
-
 @pytest.mark.parametrize("rotation", [1, -1])
-def test_rhs_matches_numpy_assembly(rotation):
+def test_rhs_matches_numpy_assembly(rotation, reference_bearing_rhs):
     system = BearingSystem(table1(rotation=rotation), 450.0, (0.0, -4448.0), 377.0, 8000.0, 0.3)
     rng = np.random.default_rng(1)
     for _ in range(3):
         y = a_state(system, rng)
         t = rng.uniform(0, 0.02)
         dy = system.rhs(t, y)
-        ref = reference_rhs(system, t, y)
+        ref = reference_bearing_rhs(system, t, y)
         # same discrete equations solved two ways (Thomas + active set vs dense + Murty pivoting):
         # agreement to ~1e-9 of each component's scale (roundoff of a 16-cell LCP, 1e3 headroom)
         assert np.allclose(dy, ref, rtol=1e-9, atol=1e-9 * np.abs(ref).max())
