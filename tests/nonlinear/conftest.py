@@ -1,10 +1,13 @@
-"""Shared set-ups of the transient tests: a fast Table-1-like bearing-only system and its start."""
+"""Shared set-ups of the transient tests: a fast Table-1-like bearing-only system and its start,
+and the film kernel's comparison with its NumPy oracle (test_film, test_film_inlet)."""
 
 import math
 
 import numpy as np
 import pytest
 
+from tpjb.nonlinear import film
+from tpjb.nonlinear import film_numpy as fn
 from tpjb.nonlinear.bearing import Bearing, Lubricant, Pivot
 from tpjb.nonlinear.system import BearingSystem
 from tpjb.reference.units import INCH
@@ -62,3 +65,38 @@ def _random_machine_state(layout, seed, pads_positive=False):
 def random_machine_state():
     """Function: random_machine_state(layout, seed, pads_positive=False) -> state vector."""
     return _random_machine_state
+
+
+# Oracle tolerance: kernel and oracle solve the same discrete equations by different routes
+# (Thomas/Sherman-Morrison vs dense LU, block active set vs Murty pivoting); their difference is
+# rounding amplified by the condition number of the cell system (~1e3-1e4 at these N), so 1e-12
+# relative to the largest pressure / force leaves a factor ~10 over the observed ~1e-15.
+FILM_ORACLE_RTOL = 1e-12
+
+
+def _assert_film_matches_oracle(b: Bearing, speed, journal, pads=None):
+    """Every pad of `film.FilmModel(b).evaluate(speed, journal, pads)` equals
+    `film_numpy.pad_film_numpy`: pressures and forces to FILM_ORACLE_RTOL of their largest value,
+    the cavitated cells exactly, the moment to FILM_ORACLE_RTOL of (R + t_p) |F|, h_min to 1e-14."""
+    res = film.FilmModel(b).evaluate(speed, journal, pads)
+    for k in range(b.n_pads):
+        pad = (0.0, 0.0, 0.0, 0.0) if pads is None else pads[k]
+        o = fn.pad_film_numpy(b, k, b.cells, speed, journal, pad)
+        pscale = np.max(np.abs(o["pressure"]))
+        assert pscale > 0
+        assert np.max(np.abs(res.pressure[k] - o["pressure"])) <= FILM_ORACLE_RTOL * pscale
+        np.testing.assert_array_equal(res.cavitated[k], o["active"])
+        mine = np.array([res.radial_force[k], res.tangential_force[k], res.journal_fx[k],
+                         res.journal_fy[k]])
+        theirs = np.array([o["Fr"], o["Ft"], o["Fx"], o["Fy"]])
+        assert np.max(np.abs(mine - theirs)) <= FILM_ORACLE_RTOL * np.max(np.abs(theirs))
+        assert res.moment[k] == pytest.approx(o["M"], rel=FILM_ORACLE_RTOL, abs=FILM_ORACLE_RTOL * abs(
+            (b.radius + b.pad_thickness) * np.max(np.abs(theirs))))
+        assert res.h_min[k] == pytest.approx(o["hmin"], rel=1e-14)
+
+
+@pytest.fixture
+def film_matches_oracle():
+    """Function: film_matches_oracle(bearing, speed, journal, pads=None) asserts the film kernel
+    equals the NumPy oracle pad by pad (`_assert_film_matches_oracle`)."""
+    return _assert_film_matches_oracle

@@ -10,15 +10,9 @@ import pytest
 from numba import njit
 
 from tpjb.nonlinear import film
-from tpjb.nonlinear import film_numpy as fn
 from tpjb.nonlinear.bearing import Bearing, Lubricant, ModelOptions, Taper
 from tpjb.nonlinear.errors import InputError, SimulationError
 from tpjb.reference.units import MIL
-# Oracle tolerance: kernel and oracle solve the same discrete equations by different routes
-# (Thomas/Sherman-Morrison vs dense LU, block active set vs Murty pivoting); their difference is
-# rounding amplified by the condition number of the cell system (~1e3-1e4 at these N), so 1e-12
-# relative to the largest pressure / force leaves a factor ~10 over the observed ~1e-15.
-ORACLE_RTOL = 1e-12
 
 
 def example_bearing(**kw) -> Bearing:
@@ -37,24 +31,6 @@ def plain_bearing(length=0.05, p_cav=0.0, cells=64, rotation=1) -> Bearing:
                    rotation=rotation)
 
 
-def assert_matches_oracle(b: Bearing, speed, journal, pads=None):
-    res = film.FilmModel(b).evaluate(speed, journal, pads)
-    for k in range(b.n_pads):
-        pad = (0.0, 0.0, 0.0, 0.0) if pads is None else pads[k]
-        o = fn.pad_film_numpy(b, k, b.cells, speed, journal, pad)
-        pscale = np.max(np.abs(o["pressure"]))
-        assert pscale > 0
-        assert np.max(np.abs(res.pressure[k] - o["pressure"])) <= ORACLE_RTOL * pscale
-        np.testing.assert_array_equal(res.cavitated[k], o["active"])
-        mine = np.array([res.radial_force[k], res.tangential_force[k], res.journal_fx[k],
-                         res.journal_fy[k]])
-        theirs = np.array([o["Fr"], o["Ft"], o["Fx"], o["Fy"]])
-        assert np.max(np.abs(mine - theirs)) <= ORACLE_RTOL * np.max(np.abs(theirs))
-        assert res.moment[k] == pytest.approx(o["M"], rel=ORACLE_RTOL, abs=ORACLE_RTOL * abs(
-            (b.radius + b.pad_thickness) * np.max(np.abs(theirs))))
-        assert res.h_min[k] == pytest.approx(o["hmin"], rel=1e-14)
-
-
 C = 4 * MIL
 PADS = np.array([[0.1 * C, 1e-4, 0.01, 0.2], [-0.1 * C, -2e-4, -0.01, 0.1],
                  [0.0, 0.0, 0.0, 0.0], [0.05 * C, 3e-4, 0.0, -0.3]])
@@ -67,25 +43,25 @@ MODELS = [ModelOptions(), ModelOptions(film="literal"), ModelOptions(cavitation=
 @pytest.mark.parametrize("model", MODELS, ids=lambda m: f"{m.film}-{m.cavitation}")
 @pytest.mark.parametrize("p_cav", [0.0, -5e4, -math.inf])
 @pytest.mark.parametrize("rotation", [1, -1])
-def test_tilting_pads_match_oracle(p_cav, rotation, model):
+def test_tilting_pads_match_oracle(p_cav, rotation, model, film_matches_oracle):
     b = example_bearing(lubricant=Lubricant(0.0207, cavitation_pressure=p_cav), rotation=rotation,
                         model=model)
-    assert_matches_oracle(b, 377.0, (0.2 * C, -0.5 * C, 1e-3, -2e-3), PADS)
+    film_matches_oracle(b, 377.0, (0.2 * C, -0.5 * C, 1e-3, -2e-3), PADS)
 
 
 @pytest.mark.parametrize("model", MODELS, ids=lambda m: f"{m.film}-{m.cavitation}")
-def test_fixed_pads_match_oracle(model):
+def test_fixed_pads_match_oracle(model, film_matches_oracle):
     b = example_bearing(kind="fixed", orientation="LOP", cells=24, model=model)
-    assert_matches_oracle(b, 500.0, (-0.3 * C, -0.4 * C, 0.0, 5e-3))
+    film_matches_oracle(b, 500.0, (-0.3 * C, -0.4 * C, 0.0, 5e-3))
 
 
 @pytest.mark.parametrize("p_cav", [0.0, -3e4, -math.inf])
-def test_plain_periodic_matches_oracle(p_cav):
+def test_plain_periodic_matches_oracle(p_cav, film_matches_oracle):
     for rotation in (1, -1):
         for cavitation in ("bounded", "none"):
             b = dataclasses.replace(plain_bearing(p_cav=p_cav, rotation=rotation),
                                     model=ModelOptions(cavitation=cavitation))
-            assert_matches_oracle(b, 100.0, (0.5e-4, 0.2e-4, 1e-3, -4e-4))
+            film_matches_oracle(b, 100.0, (0.5e-4, 0.2e-4, 1e-3, -4e-4))
 
 
 def test_ocvirk_short_bearing_limit():

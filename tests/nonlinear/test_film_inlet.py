@@ -14,15 +14,11 @@ import numpy as np
 import pytest
 
 from tpjb.nonlinear import film
-from tpjb.nonlinear import film_numpy as fn
 from tpjb.nonlinear.bearing import Bearing, Inlet, Lubricant, ModelOptions, Taper
 from tpjb.nonlinear.errors import InputError
 from tpjb.reference.units import MIL
 
 C = 4 * MIL
-# Oracle tolerance as in test_film.py: the same discrete equations by two routes, rounding times
-# the condition number of the cell system (1e3-1e4), 1e-12 relative leaves a factor ~10.
-ORACLE_RTOL = 1e-12
 PADS = np.array([[0.1 * C, 1e-4, 0.01, 0.2], [-0.1 * C, -2e-4, -0.01, 0.1],
                  [0.0, 0.0, 0.0, 0.0], [0.05 * C, 3e-4, 0.0, -0.03]])
 INLET = Inlet(supply_pressure=1.4e5, ram_fraction=0.2)       # 20 psi and a fifth of rho U^2 / 2
@@ -54,21 +50,11 @@ def test_inlet_pressure_formula_and_edges():
                          ids=lambda m: f"{m.film}-{m.cavitation}")
 @pytest.mark.parametrize("p_cav", [0.0, -5e4])
 @pytest.mark.parametrize("rotation", [1, -1])
-def test_kernel_matches_oracle_with_inlet(rotation, p_cav, model):
+def test_kernel_matches_oracle_with_inlet(rotation, p_cav, model, film_matches_oracle):
     b = bearing(rotation=rotation, model=model, lubricant=Lubricant(0.0207, cavitation_pressure=p_cav),
                 leading_taper=Taper(math.radians(5), 2 * MIL))
-    speed, journal = 377.0, (0.2 * C, -0.5 * C, 1e-3, -2e-3)
-    res = film.FilmModel(b).evaluate(speed, journal, PADS)
-    for k in range(b.n_pads):
-        o = fn.pad_film_numpy(b, k, b.cells, speed, journal, PADS[k])
-        pscale = np.max(np.abs(o["pressure"]))
-        assert pscale > 0
-        assert np.max(np.abs(res.pressure[k] - o["pressure"])) <= ORACLE_RTOL * pscale
-        np.testing.assert_array_equal(res.cavitated[k], o["active"])
-        mine = np.array([res.radial_force[k], res.tangential_force[k], res.journal_fx[k],
-                         res.journal_fy[k]])
-        theirs = np.array([o["Fr"], o["Ft"], o["Fx"], o["Fy"]])
-        assert np.max(np.abs(mine - theirs)) <= ORACLE_RTOL * np.max(np.abs(theirs))
+    # the oracle forms p_in from the bearing's fields itself (tolerance: tests/nonlinear/conftest.py)
+    film_matches_oracle(b, 377.0, (0.2 * C, -0.5 * C, 1e-3, -2e-3), PADS)
 
 
 def parallel_pad(ld: float, film_model: str = "parabolic", rotation: int = 1, cells: int = 64,
