@@ -10,8 +10,8 @@
         jump_map_hysteresis.png     the jump case: its branch, the linear response, run-up and
                                     run-down ramps overlaid (`plots.branch.branch_figure`)
         jump_map_folds.png          the fold map: fold speed against unbalance
-        jump_map_backbone.png       K_eff, K_film, K_pivot against orbit size (alternate
-                                    bearings, bearing-only)
+The backbone (K_eff, film and pivot parts against orbit size) is study `backbone`'s figure
+(`plots.backbone.backbone_figures`); this study does not compute it.
 """
 
 from __future__ import annotations
@@ -106,27 +106,6 @@ def fold_map_figure(rows, path) -> str | None:
     return save(fig, path)
 
 
-def backbone_figure(rows, path) -> str | None:
-    rows = [r for r in rows if "orbit" in r and r["orbit"]]
-    if not rows:
-        return None
-    fig, axes = new_figure(1, len(rows), size=(5.5 * len(rows), 4.2))
-    for ax, r in zip(axes[0], rows):
-        o = np.array(r["orbit"]) * 100
-        for key, lab in (("K_eff_N_m", f"K_eff ({r['K_eff']})"),
-                         ("K_film_N_m", f"film ({r['K_film']})"),
-                         ("K_pivot_N_m", f"pivot ({r['K_pivot']})")):
-            k = np.array(r[key], dtype=float)
-            if np.all(np.isfinite(k)):
-                ax.plot(o, k / k[0], "o-", ms=3, label=lab)
-        ax.set_xlabel("forward orbit radius [% C_b]")
-        ax.set_ylabel("stiffness / its smallest-orbit value")
-        ax.set_title(r["bearing"], fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    return save(fig, path)
-
-
 def jump_map_figures(data, directory) -> list:
     out = []
     os.makedirs(directory, exist_ok=True)
@@ -149,9 +128,6 @@ def jump_map_figures(data, directory) -> list:
                                  ramps=ramps, bearings=[0],
                                  title=f"jump case {data.jump_label}: branch and ramps"))
     p = fold_map_figure(data.fold_map, os.path.join(directory, "jump_map_folds.png"))
-    if p:
-        out.append(p)
-    p = backbone_figure(data.backbone, os.path.join(directory, "jump_map_backbone.png"))
     if p:
         out.append(p)
     return out
