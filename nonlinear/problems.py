@@ -85,10 +85,18 @@ def _contact_pad(out2, counters):
 
 # ---- bearing-only system ----------------------------------------------------------------------
 @njit(cache=True)
-def _bearing_begin(p, t, y, jac, f0, dfdt, counters):
-    bearing_jacobian(t, y, jac, f0, p.params, p.block, p.work, p.jac_scratch)
+def _bearing_begin_with(p, t, y, jac, f0, dfdt, counters, structured):
+    """begin of both paths (module docstring): J and F0 by `bearing_jacobian` (9 evaluations
+    counted) or, `structured`, by `bearing_jacobian_structured` (5); a non-finite F0 is a contact
+    at the last pad whose film reports h <= 0 (C_FAIL_PAD = -1: none); else T = df/dt."""
+    if structured:
+        bearing_jacobian_structured(t, y, jac, f0, p.params, p.block, p.work, p.jac_scratch)
+        evaluations = BEARING_JACOBIAN_EVALUATIONS_STRUCTURED
+    else:
+        bearing_jacobian(t, y, jac, f0, p.params, p.block, p.work, p.jac_scratch)
+        evaluations = BEARING_JACOBIAN_EVALUATIONS
     counters[C_JAC] += 1.0
-    counters[C_FEV] += BEARING_JACOBIAN_EVALUATIONS
+    counters[C_FEV] += evaluations
     bad = False
     for i in range(y.shape[0]):
         if not math.isfinite(f0[i]):
@@ -106,24 +114,13 @@ def _bearing_begin(p, t, y, jac, f0, dfdt, counters):
 
 
 @njit(cache=True)
+def _bearing_begin(p, t, y, jac, f0, dfdt, counters):
+    return _bearing_begin_with(p, t, y, jac, f0, dfdt, counters, False)
+
+
+@njit(cache=True)
 def _bearing_begin_fast(p, t, y, jac, f0, dfdt, counters):
-    bearing_jacobian_structured(t, y, jac, f0, p.params, p.block, p.work, p.jac_scratch)
-    counters[C_JAC] += 1.0
-    counters[C_FEV] += BEARING_JACOBIAN_EVALUATIONS_STRUCTURED
-    bad = False
-    for i in range(y.shape[0]):
-        if not math.isfinite(f0[i]):
-            bad = True
-    if bad:
-        out2 = p.work[W_OUT]
-        counters[C_FAIL_PAD] = -1.0
-        for k in range(out2.shape[0]):
-            if out2[k, OUT_STATUS] == 1.0:
-                counters[C_FAIL_PAD] = k
-                counters[C_FAIL_HMIN] = out2[k, OUT_HMIN]
-        return False
-    bearing_time_derivative(t, y, p.params, p.block[BLK_BP], dfdt)
-    return True
+    return _bearing_begin_with(p, t, y, jac, f0, dfdt, counters, True)
 
 
 @njit(cache=True)
@@ -160,9 +157,12 @@ def _machine_contact_location(works, counters):
 
 
 @njit(cache=True)
-def _machine_begin(p, t, y, jac, f0, dfdt, counters):
+def _machine_begin_with(p, t, y, jac, f0, dfdt, counters, structured):
+    """begin of both paths (module docstring): J by `machine_jacobian` (`structured`: the fast
+    path's), F0 by one `machine_rhs` (1 evaluation counted), a film contact in F0 located at the
+    first bearing/pad in contact; else T = df/dt."""
     machine_jacobian(t, y, jac, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.jac_scratch,
-                     False)
+                     structured)
     counters[C_JAC] += 1.0
     s0 = machine_rhs(t, y, f0, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.rhs_scratch)
     counters[C_FEV] += 1.0
@@ -174,17 +174,13 @@ def _machine_begin(p, t, y, jac, f0, dfdt, counters):
 
 
 @njit(cache=True)
+def _machine_begin(p, t, y, jac, f0, dfdt, counters):
+    return _machine_begin_with(p, t, y, jac, f0, dfdt, counters, False)
+
+
+@njit(cache=True)
 def _machine_begin_fast(p, t, y, jac, f0, dfdt, counters):
-    machine_jacobian(t, y, jac, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.jac_scratch,
-                     True)
-    counters[C_JAC] += 1.0
-    s0 = machine_rhs(t, y, f0, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.rhs_scratch)
-    counters[C_FEV] += 1.0
-    if s0 == 1:
-        _machine_contact_location(p.works, counters)
-        return False
-    machine_time_derivative(t, y, p.rotor, dfdt)
-    return True
+    return _machine_begin_with(p, t, y, jac, f0, dfdt, counters, True)
 
 
 @njit(cache=True)
