@@ -78,7 +78,9 @@ def _tilt_beyond_stop(block, tilts: np.ndarray) -> bool:
 
 
 class _Orbits:
-    """What both problems share: the parameter, the frozen states, the tangent layout, the flow.
+    """What both problems share: the parameter, the frozen states, the tangent layout, the flow,
+    the period and the run over one period behind the measures (each kind gives its integrator,
+    `_period_integrator`, and reads its result, `_period_measures`).
 
     Frozen states: a locked pad DOF (the translation of a pad on a rigid pivot, the tilt of a
     locked pad: `pad.dof_locks`) has a zero derivative and keeps its value, so its row of the
@@ -88,6 +90,16 @@ class _Orbits:
     `reduce(y)` map between the two."""
 
     parameter: str
+
+    def _init_common(self, system, parameter: str, tolerance: Tolerance, samples: int) -> None:
+        """The fields both kinds take (module docstring), samples checked (the parameter is
+        checked first thing by each kind)."""
+        if not (isinstance(samples, int) and 8 <= samples <= 4096):
+            raise InputError("samples", samples, "an integer in [8, 4096]")
+        self.system = system
+        self.parameter = parameter
+        self.tolerance = tolerance
+        self.samples = samples
 
     def _init_states(self, blocks, layout_offsets, full_scale) -> None:
         nf = full_scale.size
@@ -130,6 +142,40 @@ class _Orbits:
     def _blocks(self):
         raise NotImplementedError
 
+    def _period_integrator(self, y0, T: float):
+        """The system's integrator from (0, y0) over one period T, recording `samples` states."""
+        raise NotImplementedError
+
+    def _period_measures(self, res, T: float) -> dict:
+        """The measures (module docstring) from the result of one period T [s]."""
+        raise NotImplementedError
+
+    def _prepare(self, p: float) -> None:
+        """Set the parameter and let the films forget their warm starts (module docstring)."""
+        self._set(p)
+        for blk in self._blocks():
+            blk.reset()
+
+    def speed_at(self, p: float) -> float:
+        return p if self.parameter == "speed" else self.speed
+
+    def period(self, p: float) -> tuple[float, float]:
+        w = self.speed_at(p)
+        T = 2.0 * math.pi / w
+        return T, (-T / w if self.parameter == "speed" else 0.0)
+
+    def measures(self, x0, p: float) -> dict:
+        """Orbit measures over one period from x0 (module docstring)."""
+        from tpjb.nonlinear.runs import RUN_DONE
+
+        self._prepare(p)
+        T, _ = self.period(p)
+        integ = self._period_integrator(self.full(x0), T)
+        code = integ.advance(T)
+        if code != RUN_DONE:
+            raise integ.failure(code)
+        return self._period_measures(integ.result("finished", "one period"), T)
+
     def rhs(self, t: float, x, p: float) -> np.ndarray:
         self._set(p)
         return self.system.rhs(t, self.full(x))[self.active]
@@ -138,9 +184,7 @@ class _Orbits:
         """x(t1) from (t0, x0) at parameter p, without the tangent (a plain transient)."""
         from tpjb.nonlinear.runs import propagate
 
-        self._set(p)
-        for blk in self._blocks():
-            blk.reset()
+        self._prepare(p)
         y, _, _ = propagate(self.system, self.full(x0), t1 - t0, t0=t0,
                             tangent=np.zeros((self.n_full, 1)), tolerance=self.tolerance)
         return y[self.active].copy()
@@ -150,9 +194,7 @@ class _Orbits:
         states; SimulationError on a film contact, a NaN state or a non-finite tangent."""
         from tpjb.nonlinear.variational import propagate
 
-        self._set(p)
-        for blk in self._blocks():
-            blk.reset()
+        self._prepare(p)
         n, act = self.n, self.active
         z0 = np.zeros((self.n_full, n + 1))
         z0[act, np.arange(n)] = 1.0
@@ -178,12 +220,7 @@ class MachineOrbits(_Orbits):
             raise InputError("unbalances", system.unbalance_stations,
                              "an unbalance row of amount > 0 (its station and phase) for the "
                              "unbalance parameter")
-        if not (isinstance(samples, int) and 8 <= samples <= 4096):
-            raise InputError("samples", samples, "an integer in [8, 4096]")
-        self.system = system
-        self.parameter = parameter
-        self.tolerance = tolerance
-        self.samples = samples
+        self._init_common(system, parameter, tolerance, samples)
         self._init_states(system.blocks, system.layout.pad_offsets, system.state_scales())
         self.unb0 = system.unb[:, UNB_AMOUNT].copy()
         self.reference_amount = float(self.unb0[0]) if self.unb0.size else 0.0
@@ -209,29 +246,12 @@ class MachineOrbits(_Orbits):
         present = float(self.system.unb[0, UNB_AMOUNT]) if self.unb0.size else 0.0
         return {"reference_amount": present if present > 0 else 1.0}
 
-    def speed_at(self, p: float) -> float:
-        return p if self.parameter == "speed" else self.speed
-
-    def period(self, p: float) -> tuple[float, float]:
-        w = self.speed_at(p)
-        T = 2.0 * math.pi / w
-        return T, (-T / w if self.parameter == "speed" else 0.0)
-
-    def measures(self, x0, p: float) -> dict:
-        """Orbit measures over one period from x0 (module docstring)."""
+    def _period_integrator(self, y0, T: float):
         from tpjb.nonlinear.runs import MachineIntegrator
-        from tpjb.nonlinear.runs import RUN_DONE
 
-        self._set(p)
-        for blk in self._blocks():
-            blk.reset()
-        T, _ = self.period(p)
-        integ = MachineIntegrator(self.system, self.full(x0), T, self.tolerance,
-                                  dt_out=T / self.samples)
-        code = integ.advance(T)
-        if code != RUN_DONE:
-            raise integ.failure(code)
-        res = integ.result("finished", "one period")
+        return MachineIntegrator(self.system, y0, T, self.tolerance, dt_out=T / self.samples)
+
+    def _period_measures(self, res, T: float) -> dict:
         return machine_measures(self.system, res, self.samples)
 
 
@@ -278,13 +298,8 @@ class BearingOrbits(_Orbits):
         _check_parameter(parameter)
         if not (math.isfinite(exponent) and exponent >= 0):
             raise InputError("exponent", exponent, "a load exponent k >= 0 (F_u = a Omega^k)")
-        if not (isinstance(samples, int) and 8 <= samples <= 4096):
-            raise InputError("samples", samples, "an integer in [8, 4096]")
-        self.system = system
-        self.parameter = parameter
+        self._init_common(system, parameter, tolerance, samples)
         self.exponent = float(exponent)
-        self.tolerance = tolerance
-        self.samples = samples
         self._init_states((system.block,), (4,), system.state_scales())
         self.speed = float(system.speed)
         self.amount = system.rotating_load / self.speed**self.exponent
@@ -310,26 +325,13 @@ class BearingOrbits(_Orbits):
     def _forcing_options(self) -> dict:
         return {"exponent": self.exponent}
 
-    def speed_at(self, p: float) -> float:
-        return p if self.parameter == "speed" else self.speed
+    def _period_integrator(self, y0, T: float):
+        from tpjb.nonlinear.runs import BearingIntegrator
 
-    def period(self, p: float) -> tuple[float, float]:
-        w = self.speed_at(p)
-        T = 2.0 * math.pi / w
-        return T, (-T / w if self.parameter == "speed" else 0.0)
+        return BearingIntegrator(self.system, y0, 0.0, self.tolerance, self.samples, 1)
 
-    def measures(self, x0, p: float) -> dict:
-        """Orbit measures over one period from x0 (module docstring; one bearing)."""
-        from tpjb.nonlinear.runs import RUN_DONE, BearingIntegrator
-
-        self._set(p)
-        self.system.block.reset()
-        integ = BearingIntegrator(self.system, self.full(x0), 0.0, self.tolerance, self.samples, 1)
-        T, _ = self.period(p)
-        code = integ.advance(T)
-        if code != RUN_DONE:
-            raise integ.failure(code)
-        res = integ.result("finished", "one period")
+    def _period_measures(self, res, T: float) -> dict:
+        """The measures of one bearing (module docstring), the dynamic load from the samples."""
         rj = res.rev_journal[0]
         rp = res.rev_pads[:, 0]
         x, y = res.state[:self.samples, 0], res.state[:self.samples, 1]
