@@ -32,7 +32,10 @@ base's and copies J_n and t_n; its `tangent_forcing` hook, which the loop calls 
 accepted step at (t_n, y_n) and then at (t_n + h/2, y_s), stores G_0 at the first call and, at
 the second (h = 2 (t_s - t_n)), evaluates J_s and G_1 and advances Z by (1). The integrator's own
 tangent is kept at one dummy column (only so that the loop calls the forcing hook), forced by
-zero. `propagate(system, y0, duration, t0, columns, parameter, ...)` runs it.
+zero. `propagate(system, y0, duration, t0, columns, parameter, ...)` runs it. Both kinds are
+served by the same hooks: the base's own hooks through the interface's stubs
+(`tpjb.nonlinear.problem_interface`), J_s and df/dp of the base through `_stage_jacobian` and
+`_dfdp` (numba overloads resolved on the kind at compile time).
 
 Kinds (namedtuples: the class is the integrator's dispatch key):
 
@@ -52,16 +55,16 @@ from collections import namedtuple
 
 import numpy as np
 from numba import njit
+from numba.extending import overload
 
 from tpjb.nonlinear.errors import InputError, SimulationError
 from tpjb.nonlinear.integrate import ProblemHooks, Tolerance, lu_factor, register_problem
 from tpjb.nonlinear.machine_derivatives import machine_jacobian
 from tpjb.nonlinear.parameter_forcing import (PARAM_NONE, bearing_dfdp, bearing_forcing_scratch,
                                               machine_dfdp, machine_forcing_scratch)
-from tpjb.nonlinear.problems import (_bearing_begin, _bearing_contact, _bearing_record,
-                                     _bearing_rhs, _bearing_step_stats, _machine_begin,
-                                     _machine_contact, _machine_record, _machine_rhs,
-                                     _machine_step_stats)
+from tpjb.nonlinear.problem_interface import (problem_begin, problem_contact, problem_record,
+                                              problem_rhs, problem_step_stats)
+from tpjb.nonlinear import problems as _problems  # noqa: F401  (registers the base kinds)
 from tpjb.nonlinear.system import bearing_jacobian
 from tpjb.nonlinear.tangent import lu_solve_columns, matmul_add
 
@@ -118,51 +121,87 @@ def _copy(dst, src):
             dst[i, j] = src[i, j]
 
 
-# ---- machine -------------------------------------------------------------------------------------
+# ---- the hooks of both kinds ---------------------------------------------------------------------
+def _stage_jacobian(p, t, y):
+    """Stub (compiled code only): J_s of the base problem at (t, y) into p.js."""
+    raise NotImplementedError("called from compiled code")
+
+
+def _dfdp(p, t, y, out):
+    """Stub (compiled code only): out (n_y,) = df/dp of the base problem at (t, y)."""
+    raise NotImplementedError("called from compiled code")
+
+
+@overload(_stage_jacobian)
+def _ol_stage_jacobian(p, t, y):
+    kind = getattr(p, "instance_class", None)
+    if kind is MachineVariationalProblem:
+        def machine(p, t, y):
+            b = p.base
+            machine_jacobian(t, y, p.js, b.rotor, b.supports, b.pad_off, b.blocks, b.works,
+                             b.jac_scratch)
+        return machine
+    if kind is BearingVariationalProblem:
+        def bearing(p, t, y):
+            b = p.base
+            bearing_jacobian(t, y, p.js, p.fvec, b.params, b.block, b.work, b.jac_scratch)
+        return bearing
+
+
+@overload(_dfdp)
+def _ol_dfdp(p, t, y, out):
+    kind = getattr(p, "instance_class", None)
+    if kind is MachineVariationalProblem:
+        return lambda p, t, y, out: machine_dfdp(p.base, p.forcing, t, y, out)
+    if kind is BearingVariationalProblem:
+        return lambda p, t, y, out: bearing_dfdp(p.base, p.forcing, t, y, out)
+
+
 @njit(cache=True)
-def _mv_begin(p, t, y, jac, f0, dfdt, counters):
-    ok = _machine_begin(p.base, t, y, jac, f0, dfdt, counters)
+def _v_begin(p, t, y, jac, f0, dfdt, counters):
+    ok = problem_begin(p.base, t, y, jac, f0, dfdt, counters)
     _copy(p.jn, jac)
     p.tn[0] = t
     return ok
 
 
 @njit(cache=True)
-def _mv_rhs(p, t, y, dy):
-    return _machine_rhs(p.base, t, y, dy)
+def _v_rhs(p, t, y, dy):
+    return problem_rhs(p.base, t, y, dy)
 
 
 @njit(cache=True)
-def _mv_contact(p, counters):
-    return _machine_contact(p.base, counters)
+def _v_contact(p, counters):
+    return problem_contact(p.base, counters)
 
 
 @njit(cache=True)
-def _mv_step_stats(p, t, h, y):
-    return _machine_step_stats(p.base, t, h, y)
+def _v_step_stats(p, t, h, y):
+    return problem_step_stats(p.base, t, h, y)
 
 
 @njit(cache=True)
-def _mv_record(p, i, t, y):
-    return _machine_record(p.base, i, t, y)
+def _v_record(p, i, t, y):
+    return problem_record(p.base, i, t, y)
 
 
 @njit(cache=True)
-def _mv_forcing(p, t, y, G):
+def _v_forcing(p, t, y, G):
+    """The tangent forcing hook (module docstring): G = 0; at a step's first call store G_0, at
+    its second (the midpoint stage) evaluate J_s and G_1 and advance Z by (1) (NaN when W is
+    singular)."""
     for i in range(G.shape[0]):
         for c in range(G.shape[1]):
             G[i, c] = 0.0
     forced = p.forcing.kind != PARAM_NONE
     if t == p.tn[0]:                       # first call of the step: (t_n, y_n)
         if forced:
-            machine_dfdp(p.base, p.forcing, t, y, p.g0)
+            _dfdp(p, t, y, p.g0)
         return True
-    b = p.base
     h = 2.0 * (t - p.tn[0])
-    machine_jacobian(t, y, p.js, b.rotor, b.supports, b.pad_off, b.blocks, b.works,
-                     b.jac_scratch)
+    _stage_jacobian(p, t, y)
     if forced:
-        machine_dfdp(b, p.forcing, t, y, p.g1)
+        _dfdp(p, t, y, p.g1)
     if midpoint_tangent_step(p.z, p.jn, p.js, p.wm, p.piv, h, p.g0, p.g1, forced, p.work) != 0:
         for i in range(p.z.shape[0]):
             for c in range(p.z.shape[1]):
@@ -170,63 +209,9 @@ def _mv_forcing(p, t, y, G):
     return True
 
 
-# ---- bearing-only ------------------------------------------------------------------------------
-@njit(cache=True)
-def _bv_begin(p, t, y, jac, f0, dfdt, counters):
-    ok = _bearing_begin(p.base, t, y, jac, f0, dfdt, counters)
-    _copy(p.jn, jac)
-    p.tn[0] = t
-    return ok
-
-
-@njit(cache=True)
-def _bv_rhs(p, t, y, dy):
-    return _bearing_rhs(p.base, t, y, dy)
-
-
-@njit(cache=True)
-def _bv_contact(p, counters):
-    return _bearing_contact(p.base, counters)
-
-
-@njit(cache=True)
-def _bv_step_stats(p, t, h, y):
-    return _bearing_step_stats(p.base, t, h, y)
-
-
-@njit(cache=True)
-def _bv_record(p, i, t, y):
-    return _bearing_record(p.base, i, t, y)
-
-
-@njit(cache=True)
-def _bv_forcing(p, t, y, G):
-    for i in range(G.shape[0]):
-        for c in range(G.shape[1]):
-            G[i, c] = 0.0
-    forced = p.forcing.kind != PARAM_NONE
-    if t == p.tn[0]:
-        if forced:
-            bearing_dfdp(p.base, p.forcing, t, y, p.g0)
-        return True
-    b = p.base
-    h = 2.0 * (t - p.tn[0])
-    bearing_jacobian(t, y, p.js, p.fvec, b.params, b.block, b.work, b.jac_scratch)
-    if forced:
-        bearing_dfdp(b, p.forcing, t, y, p.g1)
-    if midpoint_tangent_step(p.z, p.jn, p.js, p.wm, p.piv, h, p.g0, p.g1, forced, p.work) != 0:
-        for i in range(p.z.shape[0]):
-            for c in range(p.z.shape[1]):
-                p.z[i, c] = math.nan
-    return True
-
-
-register_problem(MachineVariationalProblem, ProblemHooks(_mv_begin, _mv_rhs, _mv_contact,
-                                                         _mv_step_stats, _mv_record,
-                                                         _mv_forcing))
-register_problem(BearingVariationalProblem, ProblemHooks(_bv_begin, _bv_rhs, _bv_contact,
-                                                         _bv_step_stats, _bv_record,
-                                                         _bv_forcing))
+_HOOKS = ProblemHooks(_v_begin, _v_rhs, _v_contact, _v_step_stats, _v_record, _v_forcing)
+register_problem(MachineVariationalProblem, _HOOKS)
+register_problem(BearingVariationalProblem, _HOOKS)
 
 
 # ---- Python ------------------------------------------------------------------------------------
