@@ -103,92 +103,36 @@ def _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g):
 
 
 @njit(cache=True)
-def bearing_local_jacobian(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
-    """Forward-difference derivatives of the bearing-block outputs g (4 + 4n, layout G_*) with
-    respect to the journal-relative state r (4) -> dj (4 + 4n, 4) and the pad states (n, 4) ->
-    dp (4 + 4n, 4n). blk, wk as `system.bearing_rhs`; scratch = (dpads (n, 4), jtmp (4,),
-    ptmp (n, 4), g0, g1 (4 + 4n,), base (6, n) rows BASE_*). Steps as `system.bearing_jacobian`.
-    Returns the worst film status."""
+def _local_base(blk, wk, speed, pad_g, journal, pads, scratch, structured):
+    """The base evaluation of both local Jacobians: g0 = g(journal, pads) and the per-pad base
+    film outputs (rows BASE_*; with `structured` also BASE_FR). Returns its film status."""
     dpads, jtmp, ptmp, g0, g1, base = scratch
     p2, active2, work, out2, pivot_f, force = wk
-    cosphi = blk[BLK_COSPHI]
-    sinphi = blk[BLK_SINPHI]
-    n = pads.shape[0]
-    worst = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
-    for k in range(n):
+    st = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
+    for k in range(pads.shape[0]):
         base[BASE_FX, k] = out2[k, OUT_FX]
         base[BASE_FY, k] = out2[k, OUT_FY]
         base[BASE_PIVOT, k] = pivot_f[k]
         base[BASE_FT, k] = out2[k, OUT_FT]
         base[BASE_M, k] = out2[k, OUT_M]
-    for c in range(JOURNAL):
-        for i in range(JOURNAL):
-            jtmp[i] = journal[i]
-        h = FD_EPS * max(abs(journal[c]), FD_FLOOR_POSITION if c < JOURNAL_VX else FD_FLOOR_VELOCITY)
-        jtmp[c] += h
-        st = _block_outputs(blk, wk, speed, pad_g, jtmp, pads, dpads, g1)
-        if st > worst:
-            worst = st
-        for i in range(g0.shape[0]):
-            dj[i, c] = (g1[i] - g0[i]) / h
-    for i in range(dp.shape[0]):
-        for j in range(dp.shape[1]):
-            dp[i, j] = 0.0
-    for c in range(PAD_STATES):
-        for k in range(n):
-            for i in range(PAD_STATES):
-                ptmp[k, i] = pads[k, i]
-            h = FD_EPS * max(abs(pads[k, c]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            base[BASE_STEP, k] = h
-            ptmp[k, c] += h
-        st = _block_outputs(blk, wk, speed, pad_g, journal, ptmp, dpads, g1)
-        if st > worst:
-            worst = st
-        for k in range(n):
-            h = base[BASE_STEP, k]
-            col = PAD_STATES * k + c
-            dp[FORCE_FX, col] = (out2[k, OUT_FX] - base[BASE_FX, k]) / h
-            dp[FORCE_FY, col] = (out2[k, OUT_FY] - base[BASE_FY, k]) / h
-            dfp = (pivot_f[k] - base[BASE_PIVOT, k]) / h
-            dft = (out2[k, OUT_FT] - base[BASE_FT, k]) / h
-            dp[FORCE_HX, col] = dfp * cosphi[k] - dft * sinphi[k]
-            dp[FORCE_HY, col] = dfp * sinphi[k] + dft * cosphi[k]
-            for r in range(PAD_STATES):
-                row = G_PADS + PAD_STATES * k + r
-                dp[row, col] = (g1[row] - g0[row]) / h
-    return worst
+        if structured:
+            base[BASE_FR, k] = out2[k, OUT_FR]
+    return st
 
 
 @njit(cache=True)
-def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
-    """`bearing_local_jacobian` from 5 block evaluations instead of 9 (the fast path's Jacobian):
-    the pad columns dp as there (1 base + 4 evaluations, the pads perturbed together), and the
-    journal columns dj derived from the same evaluations. A pad's film sees the journal only
-    through its thickness h and squeeze rate hdot (`film` docstring), where the journal's
-    pattern over the pad is that of the pad's own states:
-
-        dh/dx = -cos(phi) dh/dxi - sin(phi) / (R + t) dh/ddelta,
-        dh/dy = -sin(phi) dh/dxi + cos(phi) / (R + t) dh/ddelta   (the same for the rates),
-
-    so the film outputs' journal derivatives are those combinations of their pad-state
-    derivatives (the pivot law and the tilt stop act on the pad states only and do not enter).
-    scratch as `bearing_local_jacobian` but base (N_BASE_STRUCTURED, n) rows BASE_*, BASE_DER.
+def _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, structured):
+    """The pad columns dp (4 + 4n, 4n) of both local Jacobians, forward differences from the
+    base of `_local_base`: column c of every pad perturbed at once (4 evaluations), each pad's
+    share of the block force and pivot reaction read from its own film outputs; with
+    `structured` also the per-pad film-output derivatives (rows BASE_DER + N_DOUT c + DOUT_*).
     Returns the worst film status."""
     dpads, jtmp, ptmp, g0, g1, base = scratch
     p2, active2, work, out2, pivot_f, force = wk
-    bp = blk[BLK_BP]
-    bi = blk[BLK_BI]
     cosphi = blk[BLK_COSPHI]
     sinphi = blk[BLK_SINPHI]
     n = pads.shape[0]
-    worst = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
-    for k in range(n):
-        base[BASE_FX, k] = out2[k, OUT_FX]
-        base[BASE_FY, k] = out2[k, OUT_FY]
-        base[BASE_PIVOT, k] = pivot_f[k]
-        base[BASE_FT, k] = out2[k, OUT_FT]
-        base[BASE_M, k] = out2[k, OUT_M]
-        base[BASE_FR, k] = out2[k, OUT_FR]
+    worst = 0
     for i in range(dp.shape[0]):
         for j in range(dp.shape[1]):
             dp[i, j] = 0.0
@@ -215,11 +159,64 @@ def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scra
             for r in range(PAD_STATES):
                 row = G_PADS + PAD_STATES * k + r
                 dp[row, col] = (g1[row] - g0[row]) / h
-            base[row0 + DOUT_FR, k] = (out2[k, OUT_FR] - base[BASE_FR, k]) / h
-            base[row0 + DOUT_FT, k] = dft
-            base[row0 + DOUT_M, k] = (out2[k, OUT_M] - base[BASE_M, k]) / h
-            base[row0 + DOUT_FX, k] = dp[FORCE_FX, col]
-            base[row0 + DOUT_FY, k] = dp[FORCE_FY, col]
+            if structured:
+                base[row0 + DOUT_FR, k] = (out2[k, OUT_FR] - base[BASE_FR, k]) / h
+                base[row0 + DOUT_FT, k] = dft
+                base[row0 + DOUT_M, k] = (out2[k, OUT_M] - base[BASE_M, k]) / h
+                base[row0 + DOUT_FX, k] = dp[FORCE_FX, col]
+                base[row0 + DOUT_FY, k] = dp[FORCE_FY, col]
+    return worst
+
+
+@njit(cache=True)
+def bearing_local_jacobian(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
+    """Forward-difference derivatives of the bearing-block outputs g (4 + 4n, layout G_*) with
+    respect to the journal-relative state r (4) -> dj (4 + 4n, 4) and the pad states (n, 4) ->
+    dp (4 + 4n, 4n). blk, wk as `system.bearing_rhs`; scratch = (dpads (n, 4), jtmp (4,),
+    ptmp (n, 4), g0, g1 (4 + 4n,), base (6, n) rows BASE_*). Steps as `system.bearing_jacobian`.
+    Evaluation order: base, the 4 journal columns, the 4 shared pad columns. Returns the worst
+    film status."""
+    dpads, jtmp, ptmp, g0, g1, base = scratch
+    worst = _local_base(blk, wk, speed, pad_g, journal, pads, scratch, False)
+    for c in range(JOURNAL):
+        for i in range(JOURNAL):
+            jtmp[i] = journal[i]
+        h = FD_EPS * max(abs(journal[c]), FD_FLOOR_POSITION if c < JOURNAL_VX else FD_FLOOR_VELOCITY)
+        jtmp[c] += h
+        st = _block_outputs(blk, wk, speed, pad_g, jtmp, pads, dpads, g1)
+        if st > worst:
+            worst = st
+        for i in range(g0.shape[0]):
+            dj[i, c] = (g1[i] - g0[i]) / h
+    st = _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, False)
+    return st if st > worst else worst
+
+
+@njit(cache=True)
+def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
+    """`bearing_local_jacobian` from 5 block evaluations instead of 9 (the fast path's Jacobian):
+    the pad columns dp as there (1 base + 4 evaluations, the pads perturbed together), and the
+    journal columns dj derived from the same evaluations. A pad's film sees the journal only
+    through its thickness h and squeeze rate hdot (`film` docstring), where the journal's
+    pattern over the pad is that of the pad's own states:
+
+        dh/dx = -cos(phi) dh/dxi - sin(phi) / (R + t) dh/ddelta,
+        dh/dy = -sin(phi) dh/dxi + cos(phi) / (R + t) dh/ddelta   (the same for the rates),
+
+    so the film outputs' journal derivatives are those combinations of their pad-state
+    derivatives (the pivot law and the tilt stop act on the pad states only and do not enter).
+    scratch as `bearing_local_jacobian` but base (N_BASE_STRUCTURED, n) rows BASE_*, BASE_DER.
+    Returns the worst film status."""
+    dpads, jtmp, ptmp, g0, g1, base = scratch
+    bp = blk[BLK_BP]
+    bi = blk[BLK_BI]
+    cosphi = blk[BLK_COSPHI]
+    sinphi = blk[BLK_SINPHI]
+    n = pads.shape[0]
+    worst = _local_base(blk, wk, speed, pad_g, journal, pads, scratch, True)
+    st = _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, True)
+    if st > worst:
+        worst = st
     for i in range(dj.shape[0]):
         for j in range(JOURNAL):
             dj[i, j] = 0.0
