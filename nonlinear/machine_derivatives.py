@@ -46,15 +46,15 @@ import numpy as np
 from numba import njit
 
 from tpjb.nonlinear.film import OUT_FR, OUT_FT, OUT_FX, OUT_FY, OUT_M
-from tpjb.nonlinear.pivot import LAW_RIGID
 from tpjb.nonlinear.machine_system import (MP_PAD_G, MP_SENSE, add_unbalance_modal,
                                            journal_state, speed_at)
-from tpjb.nonlinear.system import (BI_LAW, BI_TILT_LOCK, BI_TRANS_LOCK, BLK_BI, BLK_BP,
-                                   BLK_COSPHI, BLK_SINPHI, BP_ARM, BP_INERTIA, BP_MASS, FD_EPS,
+from tpjb.nonlinear.system import (BLK_BI, BLK_BP, BLK_COSPHI, BLK_SINPHI, BP_ARM, BP_INERTIA,
+                                   BP_MASS, DOUT_FR, DOUT_FT, DOUT_FX, DOUT_FY, DOUT_M, FD_EPS,
                                    FD_FLOOR_POSITION, FD_FLOOR_VELOCITY, FORCE_FX, FORCE_FY,
                                    FORCE_HX, FORCE_HY, JOURNAL, JOURNAL_VX, JOURNAL_X, JOURNAL_Y,
-                                   N_FORCE, PAD_DELTADOT, PAD_STATES, PAD_XIDOT, W_PIVOT_F,
-                                   bearing_forces, pad_derivatives)
+                                   N_FORCE, PAD_DELTADOT, PAD_STATES, PAD_XIDOT, PS_NDOUT,
+                                   W_PIVOT_F, bearing_forces, film_journal_derivatives,
+                                   pad_derivatives, pad_dofs_free)
 
 # bearing-block outputs g: block force (FORCE_*), then the pad derivatives from G_PADS on
 G_PADS = N_FORCE
@@ -65,10 +65,9 @@ BASE_FX, BASE_FY, BASE_PIVOT, BASE_FT, BASE_M, BASE_STEP = range(6)
 N_BASE = 6
 # the structured local Jacobian (`bearing_local_jacobian_structured`) adds the base F_r and the
 # per-pad film-output derivatives with respect to each pad state, rows BASE_DER + N_DOUT c + o
-# (o: DOUT_* in the order of the film outputs DOUT_COLUMNS)
+# (o: `system.DOUT_*`, the order `system.film_journal_derivatives` reads them in)
 BASE_FR, BASE_DER = N_BASE, N_BASE + 1
-DOUT_FR, DOUT_FT, DOUT_M, DOUT_FX, DOUT_FY = range(5)
-N_DOUT = 5
+N_DOUT = PS_NDOUT
 N_BASE_STRUCTURED = BASE_DER + PAD_STATES * N_DOUT
 GS_ROWS = GS_BASE + N_BASE_STRUCTURED
 
@@ -221,23 +220,15 @@ def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scra
         for j in range(JOURNAL):
             dj[i, j] = 0.0
     arm = bp[BP_ARM]
-    trans_free = bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID
-    tilt_free = bi[BI_TILT_LOCK] == 0
+    trans_free, tilt_free = pad_dofs_free(bi)
     for k in range(n):
         ck = cosphi[k]
         sk = sinphi[k]
         for jc in range(JOURNAL):
-            if jc == JOURNAL_X or jc == JOURNAL_VX:
-                a_xi, a_de = -ck, -sk / arm
-            else:
-                a_xi, a_de = -sk, ck / arm
-            r_xi = BASE_DER + N_DOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
-            r_de = r_xi + N_DOUT
-            d_fr = a_xi * base[r_xi + DOUT_FR, k] + a_de * base[r_de + DOUT_FR, k]
-            d_ft = a_xi * base[r_xi + DOUT_FT, k] + a_de * base[r_de + DOUT_FT, k]
-            d_m = a_xi * base[r_xi + DOUT_M, k] + a_de * base[r_de + DOUT_M, k]
-            dj[FORCE_FX, jc] += a_xi * base[r_xi + DOUT_FX, k] + a_de * base[r_de + DOUT_FX, k]
-            dj[FORCE_FY, jc] += a_xi * base[r_xi + DOUT_FY, k] + a_de * base[r_de + DOUT_FY, k]
+            d_fr, d_ft, d_m, d_fx, d_fy = film_journal_derivatives(base, BASE_DER, k, jc, ck, sk,
+                                                                   arm)
+            dj[FORCE_FX, jc] += d_fx
+            dj[FORCE_FY, jc] += d_fy
             d_piv = 0.0 if trans_free else d_fr         # a locked pad's pivot carries F_r
             dj[FORCE_HX, jc] += d_piv * ck - d_ft * sk
             dj[FORCE_HY, jc] += d_piv * sk + d_ft * ck

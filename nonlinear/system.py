@@ -145,9 +145,10 @@ W_P2, W_ACTIVE, W_WORK, W_OUT, W_PIVOT_F, W_FORCE = range(6)
 # rows of the bearing Jacobian's per-pad scratch pscr (3, n): base film force, column step;
 # `bearing_jacobian_structured` uses PS_ROWS_STRUCTURED rows: also the base F_r, F_t, M and the
 # film-output derivatives with respect to each pad state (rows PS_DER + PS_NDOUT c + o, o in the
-# order F_r, F_t, M, F_x, F_y)
+# order DOUT_*: F_r, F_t, M, F_x, F_y; `machine_derivatives` stores them in the same order)
 PS_FX, PS_FY, PS_STEP = range(3)
 PS_FR, PS_FT, PS_M, PS_DER = 3, 4, 5, 6
+DOUT_FR, DOUT_FT, DOUT_M, DOUT_FX, DOUT_FY = range(5)
 PS_NDOUT = 5
 PS_ROWS_STRUCTURED = PS_DER + 4 * PS_NDOUT
 # Forward-difference Jacobians: step h_i = sqrt(eps) max(|y_i|, s_i), s_i = FD_FLOOR_POSITION for
@@ -576,6 +577,34 @@ def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
 
 
 @njit(cache=True)
+def pad_dofs_free(bi):
+    """(translation free, tilt free) of the pads of a block with integer parameters bi: the
+    translation is frozen by BI_TRANS_LOCK or a rigid pivot, the tilt by BI_TILT_LOCK."""
+    return bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID, bi[BI_TILT_LOCK] == 0
+
+
+@njit(cache=True)
+def film_journal_derivatives(der, row0, k, jc, ck, sk, arm):
+    """The derivatives of pad k's film outputs (F_r, F_t, M, F_x, F_y) with respect to journal
+    state jc (JOURNAL_*), from their pad-state derivatives der[row0 + PS_NDOUT c + o, k] (c the
+    pad state PAD_*, o the output DOUT_*) through the thickness pattern of
+    `bearing_jacobian_structured`: d/dx = a_xi d/dxi + a_de d/ddelta with (a_xi, a_de) =
+    (-cos phi_k, -sin phi_k / (R + t)) for x, (-sin phi_k, cos phi_k / (R + t)) for y (the rates
+    from the rate columns alike); ck, sk = cos, sin phi_k, arm = R + t [m]."""
+    if jc == JOURNAL_X or jc == JOURNAL_VX:
+        a_xi, a_de = -ck, -sk / arm
+    else:
+        a_xi, a_de = -sk, ck / arm
+    r_xi = row0 + PS_NDOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
+    r_de = r_xi + PS_NDOUT
+    return (a_xi * der[r_xi + DOUT_FR, k] + a_de * der[r_de + DOUT_FR, k],
+            a_xi * der[r_xi + DOUT_FT, k] + a_de * der[r_de + DOUT_FT, k],
+            a_xi * der[r_xi + DOUT_M, k] + a_de * der[r_de + DOUT_M, k],
+            a_xi * der[r_xi + DOUT_FX, k] + a_de * der[r_de + DOUT_FX, k],
+            a_xi * der[r_xi + DOUT_FY, k] + a_de * der[r_de + DOUT_FY, k])
+
+
+@njit(cache=True)
 def bearing_jacobian_structured(t, y, jac, f0, sp, blk, wk, scratch):
     """`bearing_jacobian` from 5 right-hand-side evaluations instead of 9 (the fast integrator
     path's Jacobian): 1 base + the 4 shared pad columns, with the journal columns derived from
@@ -630,28 +659,19 @@ def bearing_jacobian_structured(t, y, jac, f0, sp, blk, wk, scratch):
                 jac[row, col] = (ftmp[row] - f0[row]) / h
             jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
             jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
-            pscr[r0, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
-            pscr[r0 + 1, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
-            pscr[r0 + 2, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
-            pscr[r0 + 3, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
-            pscr[r0 + 4, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
+            pscr[r0 + DOUT_FR, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
+            pscr[r0 + DOUT_FT, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
+            pscr[r0 + DOUT_M, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
+            pscr[r0 + DOUT_FX, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
+            pscr[r0 + DOUT_FY, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
     arm = bp[BP_ARM]
-    trans_free = bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID
-    tilt_free = bi[BI_TILT_LOCK] == 0
+    trans_free, tilt_free = pad_dofs_free(bi)
     for k in range(n):
-        ck = cosphi[k]
-        sk = sinphi[k]
         for jc in range(JOURNAL):
-            if jc == JOURNAL_X or jc == JOURNAL_VX:
-                a_xi, a_de = -ck, -sk / arm
-            else:
-                a_xi, a_de = -sk, ck / arm
-            r_xi = PS_DER + PS_NDOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
-            r_de = r_xi + PS_NDOUT
-            d_fr = a_xi * pscr[r_xi, k] + a_de * pscr[r_de, k]
-            d_m = a_xi * pscr[r_xi + 2, k] + a_de * pscr[r_de + 2, k]
-            jac[JOURNAL_VX, jc] += (a_xi * pscr[r_xi + 3, k] + a_de * pscr[r_de + 3, k]) / m
-            jac[JOURNAL_VY, jc] += (a_xi * pscr[r_xi + 4, k] + a_de * pscr[r_de + 4, k]) / m
+            d_fr, d_ft, d_m, d_fx, d_fy = film_journal_derivatives(pscr, PS_DER, k, jc, cosphi[k],
+                                                                   sinphi[k], arm)
+            jac[JOURNAL_VX, jc] += d_fx / m
+            jac[JOURNAL_VY, jc] += d_fy / m
             base = JOURNAL + PAD_STATES * k
             if trans_free:
                 jac[base + PAD_XIDOT, jc] = d_fr / bp[BP_MASS]
