@@ -519,6 +519,67 @@ def bearing_time_derivative(t, y, sp, bp, dfdt):
 
 
 @njit(cache=True)
+def _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, structured):
+    """The base evaluation of both bearing Jacobians: f0 = f(t, y), the per-pad base film
+    outputs into pscr (rows PS_FX, PS_FY; with `structured` also PS_FR, PS_FT, PS_M) and jac
+    zeroed. Returns its film status."""
+    out2 = wk[W_OUT]
+    st = bearing_rhs(t, y, f0, sp, blk, wk)
+    for k in range(wk[W_PIVOT_F].shape[0]):
+        pscr[PS_FX, k] = out2[k, OUT_FX]
+        pscr[PS_FY, k] = out2[k, OUT_FY]
+        if structured:
+            pscr[PS_FR, k] = out2[k, OUT_FR]
+            pscr[PS_FT, k] = out2[k, OUT_FT]
+            pscr[PS_M, k] = out2[k, OUT_M]
+    for i in range(y.shape[0]):
+        for j in range(y.shape[0]):
+            jac[i, j] = 0.0
+    return st
+
+
+@njit(cache=True)
+def _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, structured):
+    """The pad columns of both bearing Jacobians from the base of `_jacobian_base`: column c
+    (PAD_*) of every pad perturbed at once (4 evaluations), pad k's own rows and its share of the
+    journal force rows read from its film outputs; with `structured` also the film outputs'
+    pad-state derivatives (pscr rows PS_DER + PS_NDOUT c + DOUT_*). Returns the worst status."""
+    ytmp, ftmp, pscr = scratch
+    out2 = wk[W_OUT]
+    ny = y.shape[0]
+    n = wk[W_PIVOT_F].shape[0]
+    m = sp[SP_MASS]
+    worst = 0
+    for c in range(PAD_STATES):
+        for i in range(ny):
+            ytmp[i] = y[i]
+        for k in range(n):
+            idx = JOURNAL + PAD_STATES * k + c
+            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
+            pscr[PS_STEP, k] = h
+            ytmp[idx] = y[idx] + h
+        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
+        if st > worst:
+            worst = st
+        r0 = PS_DER + PS_NDOUT * c
+        for k in range(n):
+            col = JOURNAL + PAD_STATES * k + c
+            h = pscr[PS_STEP, k]
+            for r in range(PAD_STATES):
+                row = JOURNAL + PAD_STATES * k + r
+                jac[row, col] = (ftmp[row] - f0[row]) / h
+            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
+            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
+            if structured:
+                pscr[r0 + DOUT_FR, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
+                pscr[r0 + DOUT_FT, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
+                pscr[r0 + DOUT_M, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
+                pscr[r0 + DOUT_FX, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
+                pscr[r0 + DOUT_FY, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
+    return worst
+
+
+@njit(cache=True)
 def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
     """Forward-difference Jacobian jac = df/dy (float64[n_y, n_y] out) of `bearing_rhs` at (t, y),
     and f0 = f(t, y) (float64[n_y] out, the base evaluation).
@@ -533,17 +594,8 @@ def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
     film status met.
     """
     ytmp, ftmp, pscr = scratch
-    p2, active2, work, out2, pivot_f, force = wk
     ny = y.shape[0]
-    n = pivot_f.shape[0]
-    m = sp[SP_MASS]
-    worst = bearing_rhs(t, y, f0, sp, blk, wk)
-    for k in range(n):
-        pscr[PS_FX, k] = out2[k, OUT_FX]
-        pscr[PS_FY, k] = out2[k, OUT_FY]
-    for i in range(ny):
-        for j in range(ny):
-            jac[i, j] = 0.0
+    worst = _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, False)
     for c in range(JOURNAL):
         for i in range(ny):
             ytmp[i] = y[i]
@@ -554,26 +606,8 @@ def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
             worst = st
         for i in range(ny):
             jac[i, c] = (ftmp[i] - f0[i]) / h
-    for c in range(PAD_STATES):
-        for i in range(ny):
-            ytmp[i] = y[i]
-        for k in range(n):
-            idx = JOURNAL + PAD_STATES * k + c
-            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            pscr[PS_STEP, k] = h
-            ytmp[idx] = y[idx] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
-        if st > worst:
-            worst = st
-        for k in range(n):
-            col = JOURNAL + PAD_STATES * k + c
-            h = pscr[PS_STEP, k]
-            for r in range(PAD_STATES):
-                row = JOURNAL + PAD_STATES * k + r
-                jac[row, col] = (ftmp[row] - f0[row]) / h
-            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
-            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
-    return worst
+    st = _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, False)
+    return st if st > worst else worst
 
 
 @njit(cache=True)
@@ -623,47 +657,14 @@ def bearing_jacobian_structured(t, y, jac, f0, sp, blk, wk, scratch):
     steps and the rest as `bearing_jacobian`. Returns the worst film status met."""
     ytmp, ftmp, pscr = scratch
     bp, bi, stations3, cosphi, sinphi = blk
-    p2, active2, work, out2, pivot_f, force = wk
-    ny = y.shape[0]
-    n = pivot_f.shape[0]
+    n = wk[W_PIVOT_F].shape[0]
     m = sp[SP_MASS]
-    worst = bearing_rhs(t, y, f0, sp, blk, wk)
-    for k in range(n):
-        pscr[PS_FX, k] = out2[k, OUT_FX]
-        pscr[PS_FY, k] = out2[k, OUT_FY]
-        pscr[PS_FR, k] = out2[k, OUT_FR]
-        pscr[PS_FT, k] = out2[k, OUT_FT]
-        pscr[PS_M, k] = out2[k, OUT_M]
-    for i in range(ny):
-        for j in range(ny):
-            jac[i, j] = 0.0
+    worst = _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, True)
     jac[JOURNAL_X, JOURNAL_VX] = 1.0
     jac[JOURNAL_Y, JOURNAL_VY] = 1.0
-    for c in range(PAD_STATES):
-        for i in range(ny):
-            ytmp[i] = y[i]
-        for k in range(n):
-            idx = JOURNAL + PAD_STATES * k + c
-            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            pscr[PS_STEP, k] = h
-            ytmp[idx] = y[idx] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
-        if st > worst:
-            worst = st
-        r0 = PS_DER + PS_NDOUT * c
-        for k in range(n):
-            col = JOURNAL + PAD_STATES * k + c
-            h = pscr[PS_STEP, k]
-            for r in range(PAD_STATES):
-                row = JOURNAL + PAD_STATES * k + r
-                jac[row, col] = (ftmp[row] - f0[row]) / h
-            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
-            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
-            pscr[r0 + DOUT_FR, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
-            pscr[r0 + DOUT_FT, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
-            pscr[r0 + DOUT_M, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
-            pscr[r0 + DOUT_FX, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
-            pscr[r0 + DOUT_FY, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
+    st = _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, True)
+    if st > worst:
+        worst = st
     arm = bp[BP_ARM]
     trans_free, tilt_free = pad_dofs_free(bi)
     for k in range(n):
