@@ -46,15 +46,15 @@ import numpy as np
 from numba import njit
 
 from tpjb.nonlinear.film import OUT_FR, OUT_FT, OUT_FX, OUT_FY, OUT_M
-from tpjb.nonlinear.pivot import LAW_RIGID
 from tpjb.nonlinear.machine_system import (MP_PAD_G, MP_SENSE, add_unbalance_modal,
                                            journal_state, speed_at)
-from tpjb.nonlinear.system import (BI_LAW, BI_TILT_LOCK, BI_TRANS_LOCK, BLK_BI, BLK_BP,
-                                   BLK_COSPHI, BLK_SINPHI, BP_ARM, BP_INERTIA, BP_MASS, FD_EPS,
+from tpjb.nonlinear.system import (BLK_BI, BLK_BP, BLK_COSPHI, BLK_SINPHI, BP_ARM, BP_INERTIA,
+                                   BP_MASS, DOUT_FR, DOUT_FT, DOUT_FX, DOUT_FY, DOUT_M, FD_EPS,
                                    FD_FLOOR_POSITION, FD_FLOOR_VELOCITY, FORCE_FX, FORCE_FY,
                                    FORCE_HX, FORCE_HY, JOURNAL, JOURNAL_VX, JOURNAL_X, JOURNAL_Y,
-                                   N_FORCE, PAD_DELTADOT, PAD_STATES, PAD_XIDOT, W_PIVOT_F,
-                                   bearing_forces, pad_derivatives)
+                                   N_FORCE, PAD_DELTADOT, PAD_STATES, PAD_XIDOT, PS_NDOUT,
+                                   W_PIVOT_F, bearing_forces, film_journal_derivatives,
+                                   pad_derivatives, pad_dofs_free)
 
 # bearing-block outputs g: block force (FORCE_*), then the pad derivatives from G_PADS on
 G_PADS = N_FORCE
@@ -65,10 +65,9 @@ BASE_FX, BASE_FY, BASE_PIVOT, BASE_FT, BASE_M, BASE_STEP = range(6)
 N_BASE = 6
 # the structured local Jacobian (`bearing_local_jacobian_structured`) adds the base F_r and the
 # per-pad film-output derivatives with respect to each pad state, rows BASE_DER + N_DOUT c + o
-# (o: DOUT_* in the order of the film outputs DOUT_COLUMNS)
+# (o: `system.DOUT_*`, the order `system.film_journal_derivatives` reads them in)
 BASE_FR, BASE_DER = N_BASE, N_BASE + 1
-DOUT_FR, DOUT_FT, DOUT_M, DOUT_FX, DOUT_FY = range(5)
-N_DOUT = 5
+N_DOUT = PS_NDOUT
 N_BASE_STRUCTURED = BASE_DER + PAD_STATES * N_DOUT
 GS_ROWS = GS_BASE + N_BASE_STRUCTURED
 
@@ -103,92 +102,36 @@ def _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g):
 
 
 @njit(cache=True)
-def bearing_local_jacobian(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
-    """Forward-difference derivatives of the bearing-block outputs g (4 + 4n, layout G_*) with
-    respect to the journal-relative state r (4) -> dj (4 + 4n, 4) and the pad states (n, 4) ->
-    dp (4 + 4n, 4n). blk, wk as `system.bearing_rhs`; scratch = (dpads (n, 4), jtmp (4,),
-    ptmp (n, 4), g0, g1 (4 + 4n,), base (6, n) rows BASE_*). Steps as `system.bearing_jacobian`.
-    Returns the worst film status."""
+def _local_base(blk, wk, speed, pad_g, journal, pads, scratch, structured):
+    """The base evaluation of both local Jacobians: g0 = g(journal, pads) and the per-pad base
+    film outputs (rows BASE_*; with `structured` also BASE_FR). Returns its film status."""
     dpads, jtmp, ptmp, g0, g1, base = scratch
     p2, active2, work, out2, pivot_f, force = wk
-    cosphi = blk[BLK_COSPHI]
-    sinphi = blk[BLK_SINPHI]
-    n = pads.shape[0]
-    worst = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
-    for k in range(n):
+    st = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
+    for k in range(pads.shape[0]):
         base[BASE_FX, k] = out2[k, OUT_FX]
         base[BASE_FY, k] = out2[k, OUT_FY]
         base[BASE_PIVOT, k] = pivot_f[k]
         base[BASE_FT, k] = out2[k, OUT_FT]
         base[BASE_M, k] = out2[k, OUT_M]
-    for c in range(JOURNAL):
-        for i in range(JOURNAL):
-            jtmp[i] = journal[i]
-        h = FD_EPS * max(abs(journal[c]), FD_FLOOR_POSITION if c < JOURNAL_VX else FD_FLOOR_VELOCITY)
-        jtmp[c] += h
-        st = _block_outputs(blk, wk, speed, pad_g, jtmp, pads, dpads, g1)
-        if st > worst:
-            worst = st
-        for i in range(g0.shape[0]):
-            dj[i, c] = (g1[i] - g0[i]) / h
-    for i in range(dp.shape[0]):
-        for j in range(dp.shape[1]):
-            dp[i, j] = 0.0
-    for c in range(PAD_STATES):
-        for k in range(n):
-            for i in range(PAD_STATES):
-                ptmp[k, i] = pads[k, i]
-            h = FD_EPS * max(abs(pads[k, c]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            base[BASE_STEP, k] = h
-            ptmp[k, c] += h
-        st = _block_outputs(blk, wk, speed, pad_g, journal, ptmp, dpads, g1)
-        if st > worst:
-            worst = st
-        for k in range(n):
-            h = base[BASE_STEP, k]
-            col = PAD_STATES * k + c
-            dp[FORCE_FX, col] = (out2[k, OUT_FX] - base[BASE_FX, k]) / h
-            dp[FORCE_FY, col] = (out2[k, OUT_FY] - base[BASE_FY, k]) / h
-            dfp = (pivot_f[k] - base[BASE_PIVOT, k]) / h
-            dft = (out2[k, OUT_FT] - base[BASE_FT, k]) / h
-            dp[FORCE_HX, col] = dfp * cosphi[k] - dft * sinphi[k]
-            dp[FORCE_HY, col] = dfp * sinphi[k] + dft * cosphi[k]
-            for r in range(PAD_STATES):
-                row = G_PADS + PAD_STATES * k + r
-                dp[row, col] = (g1[row] - g0[row]) / h
-    return worst
+        if structured:
+            base[BASE_FR, k] = out2[k, OUT_FR]
+    return st
 
 
 @njit(cache=True)
-def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
-    """`bearing_local_jacobian` from 5 block evaluations instead of 9 (the fast path's Jacobian):
-    the pad columns dp as there (1 base + 4 evaluations, the pads perturbed together), and the
-    journal columns dj derived from the same evaluations. A pad's film sees the journal only
-    through its thickness h and squeeze rate hdot (`film` docstring), where the journal's
-    pattern over the pad is that of the pad's own states:
-
-        dh/dx = -cos(phi) dh/dxi - sin(phi) / (R + t) dh/ddelta,
-        dh/dy = -sin(phi) dh/dxi + cos(phi) / (R + t) dh/ddelta   (the same for the rates),
-
-    so the film outputs' journal derivatives are those combinations of their pad-state
-    derivatives (the pivot law and the tilt stop act on the pad states only and do not enter).
-    scratch as `bearing_local_jacobian` but base (N_BASE_STRUCTURED, n) rows BASE_*, BASE_DER.
+def _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, structured):
+    """The pad columns dp (4 + 4n, 4n) of both local Jacobians, forward differences from the
+    base of `_local_base`: column c of every pad perturbed at once (4 evaluations), each pad's
+    share of the block force and pivot reaction read from its own film outputs; with
+    `structured` also the per-pad film-output derivatives (rows BASE_DER + N_DOUT c + DOUT_*).
     Returns the worst film status."""
     dpads, jtmp, ptmp, g0, g1, base = scratch
     p2, active2, work, out2, pivot_f, force = wk
-    bp = blk[BLK_BP]
-    bi = blk[BLK_BI]
     cosphi = blk[BLK_COSPHI]
     sinphi = blk[BLK_SINPHI]
     n = pads.shape[0]
-    worst = _block_outputs(blk, wk, speed, pad_g, journal, pads, dpads, g0)
-    for k in range(n):
-        base[BASE_FX, k] = out2[k, OUT_FX]
-        base[BASE_FY, k] = out2[k, OUT_FY]
-        base[BASE_PIVOT, k] = pivot_f[k]
-        base[BASE_FT, k] = out2[k, OUT_FT]
-        base[BASE_M, k] = out2[k, OUT_M]
-        base[BASE_FR, k] = out2[k, OUT_FR]
+    worst = 0
     for i in range(dp.shape[0]):
         for j in range(dp.shape[1]):
             dp[i, j] = 0.0
@@ -215,32 +158,77 @@ def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scra
             for r in range(PAD_STATES):
                 row = G_PADS + PAD_STATES * k + r
                 dp[row, col] = (g1[row] - g0[row]) / h
-            base[row0 + DOUT_FR, k] = (out2[k, OUT_FR] - base[BASE_FR, k]) / h
-            base[row0 + DOUT_FT, k] = dft
-            base[row0 + DOUT_M, k] = (out2[k, OUT_M] - base[BASE_M, k]) / h
-            base[row0 + DOUT_FX, k] = dp[FORCE_FX, col]
-            base[row0 + DOUT_FY, k] = dp[FORCE_FY, col]
+            if structured:
+                base[row0 + DOUT_FR, k] = (out2[k, OUT_FR] - base[BASE_FR, k]) / h
+                base[row0 + DOUT_FT, k] = dft
+                base[row0 + DOUT_M, k] = (out2[k, OUT_M] - base[BASE_M, k]) / h
+                base[row0 + DOUT_FX, k] = dp[FORCE_FX, col]
+                base[row0 + DOUT_FY, k] = dp[FORCE_FY, col]
+    return worst
+
+
+@njit(cache=True)
+def bearing_local_jacobian(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
+    """Forward-difference derivatives of the bearing-block outputs g (4 + 4n, layout G_*) with
+    respect to the journal-relative state r (4) -> dj (4 + 4n, 4) and the pad states (n, 4) ->
+    dp (4 + 4n, 4n). blk, wk as `system.bearing_rhs`; scratch = (dpads (n, 4), jtmp (4,),
+    ptmp (n, 4), g0, g1 (4 + 4n,), base (6, n) rows BASE_*). Steps as `system.bearing_jacobian`.
+    Evaluation order: base, the 4 journal columns, the 4 shared pad columns. Returns the worst
+    film status."""
+    dpads, jtmp, ptmp, g0, g1, base = scratch
+    worst = _local_base(blk, wk, speed, pad_g, journal, pads, scratch, False)
+    for c in range(JOURNAL):
+        for i in range(JOURNAL):
+            jtmp[i] = journal[i]
+        h = FD_EPS * max(abs(journal[c]), FD_FLOOR_POSITION if c < JOURNAL_VX else FD_FLOOR_VELOCITY)
+        jtmp[c] += h
+        st = _block_outputs(blk, wk, speed, pad_g, jtmp, pads, dpads, g1)
+        if st > worst:
+            worst = st
+        for i in range(g0.shape[0]):
+            dj[i, c] = (g1[i] - g0[i]) / h
+    st = _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, False)
+    return st if st > worst else worst
+
+
+@njit(cache=True)
+def bearing_local_jacobian_structured(blk, wk, speed, pad_g, journal, pads, scratch, dj, dp):
+    """`bearing_local_jacobian` from 5 block evaluations instead of 9 (the fast path's Jacobian):
+    the pad columns dp as there (1 base + 4 evaluations, the pads perturbed together), and the
+    journal columns dj derived from the same evaluations. A pad's film sees the journal only
+    through its thickness h and squeeze rate hdot (`film` docstring), where the journal's
+    pattern over the pad is that of the pad's own states:
+
+        dh/dx = -cos(phi) dh/dxi - sin(phi) / (R + t) dh/ddelta,
+        dh/dy = -sin(phi) dh/dxi + cos(phi) / (R + t) dh/ddelta   (the same for the rates),
+
+    so the film outputs' journal derivatives are those combinations of their pad-state
+    derivatives (the pivot law and the tilt stop act on the pad states only and do not enter).
+    scratch as `bearing_local_jacobian` but base (N_BASE_STRUCTURED, n) rows BASE_*, BASE_DER.
+    Returns the worst film status."""
+    dpads, jtmp, ptmp, g0, g1, base = scratch
+    bp = blk[BLK_BP]
+    bi = blk[BLK_BI]
+    cosphi = blk[BLK_COSPHI]
+    sinphi = blk[BLK_SINPHI]
+    n = pads.shape[0]
+    worst = _local_base(blk, wk, speed, pad_g, journal, pads, scratch, True)
+    st = _local_pad_columns(blk, wk, speed, pad_g, journal, pads, scratch, dp, True)
+    if st > worst:
+        worst = st
     for i in range(dj.shape[0]):
         for j in range(JOURNAL):
             dj[i, j] = 0.0
     arm = bp[BP_ARM]
-    trans_free = bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID
-    tilt_free = bi[BI_TILT_LOCK] == 0
+    trans_free, tilt_free = pad_dofs_free(bi)
     for k in range(n):
         ck = cosphi[k]
         sk = sinphi[k]
         for jc in range(JOURNAL):
-            if jc == JOURNAL_X or jc == JOURNAL_VX:
-                a_xi, a_de = -ck, -sk / arm
-            else:
-                a_xi, a_de = -sk, ck / arm
-            r_xi = BASE_DER + N_DOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
-            r_de = r_xi + N_DOUT
-            d_fr = a_xi * base[r_xi + DOUT_FR, k] + a_de * base[r_de + DOUT_FR, k]
-            d_ft = a_xi * base[r_xi + DOUT_FT, k] + a_de * base[r_de + DOUT_FT, k]
-            d_m = a_xi * base[r_xi + DOUT_M, k] + a_de * base[r_de + DOUT_M, k]
-            dj[FORCE_FX, jc] += a_xi * base[r_xi + DOUT_FX, k] + a_de * base[r_de + DOUT_FX, k]
-            dj[FORCE_FY, jc] += a_xi * base[r_xi + DOUT_FY, k] + a_de * base[r_de + DOUT_FY, k]
+            d_fr, d_ft, d_m, d_fx, d_fy = film_journal_derivatives(base, BASE_DER, k, jc, ck, sk,
+                                                                   arm)
+            dj[FORCE_FX, jc] += d_fx
+            dj[FORCE_FY, jc] += d_fy
             d_piv = 0.0 if trans_free else d_fr         # a locked pad's pivot carries F_r
             dj[FORCE_HX, jc] += d_piv * ck - d_ft * sk
             dj[FORCE_HY, jc] += d_piv * sk + d_ft * ck

@@ -145,9 +145,10 @@ W_P2, W_ACTIVE, W_WORK, W_OUT, W_PIVOT_F, W_FORCE = range(6)
 # rows of the bearing Jacobian's per-pad scratch pscr (3, n): base film force, column step;
 # `bearing_jacobian_structured` uses PS_ROWS_STRUCTURED rows: also the base F_r, F_t, M and the
 # film-output derivatives with respect to each pad state (rows PS_DER + PS_NDOUT c + o, o in the
-# order F_r, F_t, M, F_x, F_y)
+# order DOUT_*: F_r, F_t, M, F_x, F_y; `machine_derivatives` stores them in the same order)
 PS_FX, PS_FY, PS_STEP = range(3)
 PS_FR, PS_FT, PS_M, PS_DER = 3, 4, 5, 6
+DOUT_FR, DOUT_FT, DOUT_M, DOUT_FX, DOUT_FY = range(5)
 PS_NDOUT = 5
 PS_ROWS_STRUCTURED = PS_DER + 4 * PS_NDOUT
 # Forward-difference Jacobians: step h_i = sqrt(eps) max(|y_i|, s_i), s_i = FD_FLOOR_POSITION for
@@ -518,6 +519,67 @@ def bearing_time_derivative(t, y, sp, bp, dfdt):
 
 
 @njit(cache=True)
+def _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, structured):
+    """The base evaluation of both bearing Jacobians: f0 = f(t, y), the per-pad base film
+    outputs into pscr (rows PS_FX, PS_FY; with `structured` also PS_FR, PS_FT, PS_M) and jac
+    zeroed. Returns its film status."""
+    out2 = wk[W_OUT]
+    st = bearing_rhs(t, y, f0, sp, blk, wk)
+    for k in range(wk[W_PIVOT_F].shape[0]):
+        pscr[PS_FX, k] = out2[k, OUT_FX]
+        pscr[PS_FY, k] = out2[k, OUT_FY]
+        if structured:
+            pscr[PS_FR, k] = out2[k, OUT_FR]
+            pscr[PS_FT, k] = out2[k, OUT_FT]
+            pscr[PS_M, k] = out2[k, OUT_M]
+    for i in range(y.shape[0]):
+        for j in range(y.shape[0]):
+            jac[i, j] = 0.0
+    return st
+
+
+@njit(cache=True)
+def _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, structured):
+    """The pad columns of both bearing Jacobians from the base of `_jacobian_base`: column c
+    (PAD_*) of every pad perturbed at once (4 evaluations), pad k's own rows and its share of the
+    journal force rows read from its film outputs; with `structured` also the film outputs'
+    pad-state derivatives (pscr rows PS_DER + PS_NDOUT c + DOUT_*). Returns the worst status."""
+    ytmp, ftmp, pscr = scratch
+    out2 = wk[W_OUT]
+    ny = y.shape[0]
+    n = wk[W_PIVOT_F].shape[0]
+    m = sp[SP_MASS]
+    worst = 0
+    for c in range(PAD_STATES):
+        for i in range(ny):
+            ytmp[i] = y[i]
+        for k in range(n):
+            idx = JOURNAL + PAD_STATES * k + c
+            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
+            pscr[PS_STEP, k] = h
+            ytmp[idx] = y[idx] + h
+        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
+        if st > worst:
+            worst = st
+        r0 = PS_DER + PS_NDOUT * c
+        for k in range(n):
+            col = JOURNAL + PAD_STATES * k + c
+            h = pscr[PS_STEP, k]
+            for r in range(PAD_STATES):
+                row = JOURNAL + PAD_STATES * k + r
+                jac[row, col] = (ftmp[row] - f0[row]) / h
+            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
+            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
+            if structured:
+                pscr[r0 + DOUT_FR, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
+                pscr[r0 + DOUT_FT, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
+                pscr[r0 + DOUT_M, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
+                pscr[r0 + DOUT_FX, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
+                pscr[r0 + DOUT_FY, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
+    return worst
+
+
+@njit(cache=True)
 def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
     """Forward-difference Jacobian jac = df/dy (float64[n_y, n_y] out) of `bearing_rhs` at (t, y),
     and f0 = f(t, y) (float64[n_y] out, the base evaluation).
@@ -532,17 +594,8 @@ def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
     film status met.
     """
     ytmp, ftmp, pscr = scratch
-    p2, active2, work, out2, pivot_f, force = wk
     ny = y.shape[0]
-    n = pivot_f.shape[0]
-    m = sp[SP_MASS]
-    worst = bearing_rhs(t, y, f0, sp, blk, wk)
-    for k in range(n):
-        pscr[PS_FX, k] = out2[k, OUT_FX]
-        pscr[PS_FY, k] = out2[k, OUT_FY]
-    for i in range(ny):
-        for j in range(ny):
-            jac[i, j] = 0.0
+    worst = _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, False)
     for c in range(JOURNAL):
         for i in range(ny):
             ytmp[i] = y[i]
@@ -553,26 +606,36 @@ def bearing_jacobian(t, y, jac, f0, sp, blk, wk, scratch):
             worst = st
         for i in range(ny):
             jac[i, c] = (ftmp[i] - f0[i]) / h
-    for c in range(PAD_STATES):
-        for i in range(ny):
-            ytmp[i] = y[i]
-        for k in range(n):
-            idx = JOURNAL + PAD_STATES * k + c
-            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            pscr[PS_STEP, k] = h
-            ytmp[idx] = y[idx] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
-        if st > worst:
-            worst = st
-        for k in range(n):
-            col = JOURNAL + PAD_STATES * k + c
-            h = pscr[PS_STEP, k]
-            for r in range(PAD_STATES):
-                row = JOURNAL + PAD_STATES * k + r
-                jac[row, col] = (ftmp[row] - f0[row]) / h
-            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
-            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
-    return worst
+    st = _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, False)
+    return st if st > worst else worst
+
+
+@njit(cache=True)
+def pad_dofs_free(bi):
+    """(translation free, tilt free) of the pads of a block with integer parameters bi: the
+    translation is frozen by BI_TRANS_LOCK or a rigid pivot, the tilt by BI_TILT_LOCK."""
+    return bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID, bi[BI_TILT_LOCK] == 0
+
+
+@njit(cache=True)
+def film_journal_derivatives(der, row0, k, jc, ck, sk, arm):
+    """The derivatives of pad k's film outputs (F_r, F_t, M, F_x, F_y) with respect to journal
+    state jc (JOURNAL_*), from their pad-state derivatives der[row0 + PS_NDOUT c + o, k] (c the
+    pad state PAD_*, o the output DOUT_*) through the thickness pattern of
+    `bearing_jacobian_structured`: d/dx = a_xi d/dxi + a_de d/ddelta with (a_xi, a_de) =
+    (-cos phi_k, -sin phi_k / (R + t)) for x, (-sin phi_k, cos phi_k / (R + t)) for y (the rates
+    from the rate columns alike); ck, sk = cos, sin phi_k, arm = R + t [m]."""
+    if jc == JOURNAL_X or jc == JOURNAL_VX:
+        a_xi, a_de = -ck, -sk / arm
+    else:
+        a_xi, a_de = -sk, ck / arm
+    r_xi = row0 + PS_NDOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
+    r_de = r_xi + PS_NDOUT
+    return (a_xi * der[r_xi + DOUT_FR, k] + a_de * der[r_de + DOUT_FR, k],
+            a_xi * der[r_xi + DOUT_FT, k] + a_de * der[r_de + DOUT_FT, k],
+            a_xi * der[r_xi + DOUT_M, k] + a_de * der[r_de + DOUT_M, k],
+            a_xi * der[r_xi + DOUT_FX, k] + a_de * der[r_de + DOUT_FX, k],
+            a_xi * der[r_xi + DOUT_FY, k] + a_de * der[r_de + DOUT_FY, k])
 
 
 @njit(cache=True)
@@ -594,64 +657,22 @@ def bearing_jacobian_structured(t, y, jac, f0, sp, blk, wk, scratch):
     steps and the rest as `bearing_jacobian`. Returns the worst film status met."""
     ytmp, ftmp, pscr = scratch
     bp, bi, stations3, cosphi, sinphi = blk
-    p2, active2, work, out2, pivot_f, force = wk
-    ny = y.shape[0]
-    n = pivot_f.shape[0]
+    n = wk[W_PIVOT_F].shape[0]
     m = sp[SP_MASS]
-    worst = bearing_rhs(t, y, f0, sp, blk, wk)
-    for k in range(n):
-        pscr[PS_FX, k] = out2[k, OUT_FX]
-        pscr[PS_FY, k] = out2[k, OUT_FY]
-        pscr[PS_FR, k] = out2[k, OUT_FR]
-        pscr[PS_FT, k] = out2[k, OUT_FT]
-        pscr[PS_M, k] = out2[k, OUT_M]
-    for i in range(ny):
-        for j in range(ny):
-            jac[i, j] = 0.0
+    worst = _jacobian_base(t, y, jac, f0, sp, blk, wk, pscr, True)
     jac[JOURNAL_X, JOURNAL_VX] = 1.0
     jac[JOURNAL_Y, JOURNAL_VY] = 1.0
-    for c in range(PAD_STATES):
-        for i in range(ny):
-            ytmp[i] = y[i]
-        for k in range(n):
-            idx = JOURNAL + PAD_STATES * k + c
-            h = FD_EPS * max(abs(y[idx]), FD_FLOOR_POSITION if c < PAD_XIDOT else FD_FLOOR_VELOCITY)
-            pscr[PS_STEP, k] = h
-            ytmp[idx] = y[idx] + h
-        st = bearing_rhs(t, ytmp, ftmp, sp, blk, wk)
-        if st > worst:
-            worst = st
-        r0 = PS_DER + PS_NDOUT * c
-        for k in range(n):
-            col = JOURNAL + PAD_STATES * k + c
-            h = pscr[PS_STEP, k]
-            for r in range(PAD_STATES):
-                row = JOURNAL + PAD_STATES * k + r
-                jac[row, col] = (ftmp[row] - f0[row]) / h
-            jac[JOURNAL_VX, col] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / (m * h)
-            jac[JOURNAL_VY, col] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / (m * h)
-            pscr[r0, k] = (out2[k, OUT_FR] - pscr[PS_FR, k]) / h
-            pscr[r0 + 1, k] = (out2[k, OUT_FT] - pscr[PS_FT, k]) / h
-            pscr[r0 + 2, k] = (out2[k, OUT_M] - pscr[PS_M, k]) / h
-            pscr[r0 + 3, k] = (out2[k, OUT_FX] - pscr[PS_FX, k]) / h
-            pscr[r0 + 4, k] = (out2[k, OUT_FY] - pscr[PS_FY, k]) / h
+    st = _jacobian_pad_columns(t, y, jac, f0, sp, blk, wk, scratch, True)
+    if st > worst:
+        worst = st
     arm = bp[BP_ARM]
-    trans_free = bi[BI_TRANS_LOCK] == 0 and bi[BI_LAW] != LAW_RIGID
-    tilt_free = bi[BI_TILT_LOCK] == 0
+    trans_free, tilt_free = pad_dofs_free(bi)
     for k in range(n):
-        ck = cosphi[k]
-        sk = sinphi[k]
         for jc in range(JOURNAL):
-            if jc == JOURNAL_X or jc == JOURNAL_VX:
-                a_xi, a_de = -ck, -sk / arm
-            else:
-                a_xi, a_de = -sk, ck / arm
-            r_xi = PS_DER + PS_NDOUT * (0 if jc < JOURNAL_VX else PAD_XIDOT)
-            r_de = r_xi + PS_NDOUT
-            d_fr = a_xi * pscr[r_xi, k] + a_de * pscr[r_de, k]
-            d_m = a_xi * pscr[r_xi + 2, k] + a_de * pscr[r_de + 2, k]
-            jac[JOURNAL_VX, jc] += (a_xi * pscr[r_xi + 3, k] + a_de * pscr[r_de + 3, k]) / m
-            jac[JOURNAL_VY, jc] += (a_xi * pscr[r_xi + 4, k] + a_de * pscr[r_de + 4, k]) / m
+            d_fr, d_ft, d_m, d_fx, d_fy = film_journal_derivatives(pscr, PS_DER, k, jc, cosphi[k],
+                                                                   sinphi[k], arm)
+            jac[JOURNAL_VX, jc] += d_fx / m
+            jac[JOURNAL_VY, jc] += d_fy / m
             base = JOURNAL + PAD_STATES * k
             if trans_free:
                 jac[base + PAD_XIDOT, jc] = d_fr / bp[BP_MASS]

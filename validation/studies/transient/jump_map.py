@@ -29,8 +29,7 @@ Full run:
   RUN_UP_FROM_RPM shows the other, large orbit at the same speeds;
 * why it bends that way: study `backbone` (first-harmonic K_eff of each bearing against orbit
   size, split into film and pivot parts, with the pivots' unloaded fraction for the separation
-  part); this study does not recompute it (a study does not import another study), so its
-  `backbone` field stays empty.
+  part); this study does not recompute it (a study does not import another study).
 * refinement at the jump case's fold: the orbit there with the integrator tolerance halved
   and with the film cells doubled (`orbit_refinement`): its half peak-to-peak changes by less
   than 1 % (judged).
@@ -118,15 +117,13 @@ def fold_map_jobs() -> list[BranchJob]:
 @dataclass
 class JumpMapData:
     """What the figures draw: branches {label: BranchResult}, failed {label: reason}, ramps
-    {label: MachineResult}, duffing (continuation of the reference), fold_map rows, backbone
-    curves."""
+    {label: MachineResult}, duffing (continuation of the reference), fold_map rows."""
 
     branches: dict = field(default_factory=dict)
     failed: dict = field(default_factory=dict)
     ramps: dict = field(default_factory=dict)
     duffing: object = None
     fold_map: list = field(default_factory=list)
-    backbone: list = field(default_factory=list)
     jump_label: str = ""
 
 
