@@ -30,7 +30,7 @@ Full run:
 * why it bends that way: study `backbone` (first-harmonic K_eff of each bearing against orbit
   size, split into film and pivot parts, with the pivots' unloaded fraction for the separation
   part); this study does not recompute it (a study does not import another study).
-* refinement at the jump case's fold: the orbit there with the integrator tolerance halved
+* refinement near the jump case's fold (REFINE_AT): the orbit there with the integrator tolerance halved
   and with the film cells doubled (`orbit_refinement`): its half peak-to-peak changes by less
   than 1 % (judged).
 
@@ -199,9 +199,18 @@ def hysteresis(data: JumpMapData, folder: str, label: str, metrics: dict, table:
     metrics["hysteresis_up_reached_rpm"] = float(up.speed[-1] / RPM)     # reported
 
 
+# where along the stable side of the fold the orbit is refined: at the branch point nearest
+# REFINE_AT x the fold's parameter. Not next to the fold itself: there the orbit's sensitivity to the
+# parameter is unbounded, and a refinement that moves the fold by a hair can leave that point with no
+# orbit at all (measured: the film cells doubled at the point before the 42.13 oz in fold, Newton
+# finds none; halving the tolerance moves the orbit by 0.06 %)
+REFINE_AT = 0.95
+
+
 def orbit_refinement(result, fold_index: int) -> dict:
-    """The orbit at the branch point next to a fold, shot again with the integrator tolerance
-    halved and with the film cells doubled: relative change of every bearing's half_pp."""
+    """The orbit at the branch point nearest REFINE_AT x the fold's parameter on its stable side,
+    shot again with the integrator tolerance halved and with the film cells doubled: relative
+    change of every bearing's half_pp (NaN when Newton finds no orbit)."""
     from tpjb.linear.statespace import unbalance_at
     from tpjb.nonlinear.machine_system import MachineSystem
     from tpjb.nonlinear.orbit_problems import MachineOrbits
@@ -209,7 +218,8 @@ def orbit_refinement(result, fold_index: int) -> dict:
     from tpjb.validation.pipeline.machine_runs import MACHINE_TOLERANCE, machine_case
 
     ident = result.metadata["identity"]
-    i = max(0, fold_index - 1)
+    target = REFINE_AT * float(result.p[fold_index])
+    i = int(np.argmin(np.abs(result.p[:fold_index] - target))) if fold_index > 0 else 0
     if result.metadata["parameter"] == "speed":
         w, amount, top = float(result.p[i]), ident["unbalance_kg_m"], float(ident["end"])
     else:                                   # a branch in the unbalance at one speed
