@@ -3,7 +3,8 @@
 and a speed range by the identity each file records, so that a study judging jumps can take them
 from folds of the branch where one exists instead of from a ramp.
 
-    find_branch(folder, case, unbalance, station, start, end) -> BranchResult or None
+    finished_branches(folder) -> [BranchResult]      every finished branch file, read once
+    find_branch(branches, case, unbalance, station, start, end) -> BranchResult or None
 
 A file matches when it is a branch in speed of the same case (path or name: compared by the file
 stem, as the result store canonicalises case paths), at the same unbalance [kg m] (to 1e-9
@@ -35,14 +36,15 @@ def _matches(identity: dict, case, unbalance: float, station: int, start: float,
             and float(lo) <= start * (1 + 1e-9) and float(hi) >= end * (1 - 1e-9))
 
 
-def find_branch(folder, case, unbalance: float, station: int, start: float, end: float):
-    """The finished branch in `folder` of machine `case` at `unbalance` [kg m] on rotor station
-    index `station` covering speeds [start, end] [rad/s] (module docstring), or None."""
+def finished_branches(folder) -> list:
+    """Every finished branch file in `folder` (a BranchResult each, read once; files that are not
+    branch results, or are damaged, are skipped); [] when folder is None or not a folder."""
     from tpjb.nonlinear.branch_results import BranchResult
     from tpjb.nonlinear.errors import InputError
 
     if folder is None or not os.path.isdir(folder):
-        return None
+        return []
+    out = []
     for name in sorted(os.listdir(folder)):
         if not name.endswith(".npz"):
             continue
@@ -50,7 +52,14 @@ def find_branch(folder, case, unbalance: float, station: int, start: float, end:
             r = BranchResult.load(os.path.join(folder, name))
         except (InputError, OSError):            # not a branch file, or a damaged one
             continue
-        if r.status == "finished" and _matches(r.metadata.get("identity", {}), case, unbalance,
-                                               station, start, end):
-            return r
-    return None
+        if r.status == "finished":
+            out.append(r)
+    return out
+
+
+def find_branch(branches, case, unbalance: float, station: int, start: float, end: float):
+    """The branch among `branches` (`finished_branches`) of machine `case` at `unbalance` [kg m]
+    on rotor station index `station` covering speeds [start, end] [rad/s] (module docstring), or
+    None."""
+    return next((r for r in branches if _matches(r.metadata.get("identity", {}), case, unbalance,
+                                                 station, start, end)), None)

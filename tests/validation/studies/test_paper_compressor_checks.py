@@ -281,17 +281,13 @@ def test_steady_checks():
 
 
 @pytest.fixture(scope="module")
-def folded_branch():
+def folded_branch(hardening_duffing_branch):
     """A real branch with two folds (the Duffing reference, hardening, continued in frequency):
     one fold where the parameter is a local maximum along the branch (a run-up jumps there), one
     where it is a minimum (a run-down jumps there)."""
     from tpjb.nonlinear.branch_results import BranchResult
-    from tpjb.nonlinear.continuation import Settings, continue_branch
-    from tpjb.reference.duffing import Duffing, DuffingFlow
 
-    d = Duffing(0.05, 0.1, 0.25)
-    c = continue_branch(DuffingFlow(d), d.linear_state(1.0), 1.0, 1.3,
-                        Settings(ds=0.05, ds_max=0.3, max_points=300, parameter_scale=0.1))
+    _, c = hardening_duffing_branch
     return BranchResult.from_continuation(c, {"parameter": "frequency"})
 
 
@@ -319,7 +315,7 @@ def test_jumps_come_from_the_folds_of_a_branch_where_one_exists(tmp_path, folded
 def test_find_branch_matches_the_identity(tmp_path, folded_branch):
     from dataclasses import replace as dreplace
 
-    from tpjb.validation.pipeline.branch_lookup import find_branch
+    from tpjb.validation.pipeline.branch_lookup import find_branch, finished_branches
 
     ident = {"case": "compressor_original", "parameter": "speed", "start": LO, "end": HI,
              "unbalance_kg_m": LEVELS[-1], "station": 7, "cavitation_pressure_pa": None}
@@ -333,10 +329,10 @@ def test_find_branch_matches_the_identity(tmp_path, folded_branch):
     write("what_if.npz", cavitation_pressure_pa=-1e5)
     write("model_option.npz", changes=[{"kind": "model", "key": "film", "value": "literal"}])
     write("short_range.npz", end=0.5 * HI)
-    assert find_branch(tmp_path, "compressor_original", LEVELS[-1], 7, LO, HI) is None
+    assert find_branch(finished_branches(tmp_path), "compressor_original", LEVELS[-1], 7, LO, HI) is None
     write("match.npz", case="/somewhere/compressor_original.toml")
     (tmp_path / "junk.npz").write_bytes(b"not a result")
-    found = find_branch(tmp_path, "compressor_original", LEVELS[-1], 7, LO, HI)
+    found = find_branch(finished_branches(tmp_path), "compressor_original", LEVELS[-1], 7, LO, HI)
     assert found is not None and found.metadata["identity"]["end"] == HI
-    assert find_branch(tmp_path, "compressor_original", LEVELS[-1], 8, LO, HI) is None
-    assert find_branch(None, "compressor_original", LEVELS[-1], 7, LO, HI) is None
+    assert find_branch(finished_branches(tmp_path), "compressor_original", LEVELS[-1], 8, LO, HI) is None
+    assert find_branch(finished_branches(None), "compressor_original", LEVELS[-1], 7, LO, HI) is None

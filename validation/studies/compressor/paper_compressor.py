@@ -207,16 +207,17 @@ def find_branches(folder, configs) -> dict:
     """{(case, amount): BranchResult} of the startups (every configuration's startup amounts)
     that have a finished branch over the case's whole startup range in `folder`
     (`pipeline.branch_lookup.find_branch`); {} when folder is None."""
-    from tpjb.validation.pipeline.branch_lookup import find_branch
+    from tpjb.validation.pipeline.branch_lookup import find_branch, finished_branches
 
     out = {}
-    if folder is None:
+    branches = finished_branches(folder)
+    if not branches:
         return out
     for c in configs:
         us = _case(c).unbalance("startup")
         lo, hi = _case(c).operating.startup
         for u in us.amounts:
-            b = find_branch(folder, c, float(u), us.station, float(lo), float(hi))
+            b = find_branch(branches, c, float(u), us.station, float(lo), float(hi))
             if b is not None:
                 out[(c, float(u))] = b
     return out
