@@ -110,27 +110,33 @@ def fold_map_figure(rows, path) -> str | None:
     return save(fig, path)
 
 
+def _ramps_panel(ax, ramps: dict, branch, b: int, fold_label: str) -> None:
+    """Half peak-to-peak / C_b of bearing b of every ramp {label: MachineResult} against speed,
+    and the fold speed of `branch` (a branch in the unbalance at one speed) as a vertical line."""
+    from tpjb.nonlinear.results import speed_response
+
+    C = branch.metadata["clearances_m"][b]
+    for label, r in ramps.items():
+        s = speed_response(r, b)
+        ax.plot(s["speed"] * RPM, s["half_pp"] / C, lw=0.9, label=label)
+    ax.axvline(float(branch.metadata["identity"]["speed_rad_s"]) * RPM, color="tab:red", ls=":",
+               lw=1.2, label=fold_label)
+    ax.set_xlabel("speed [rpm]")
+    ax.set_ylabel("half peak-to-peak / C_b")
+
+
 def hysteresis_figure(ramps: dict, branch, path) -> str:
     """Ramps {label: MachineResult} of the jump case, half peak-to-peak / C_b of each bearing
     against speed, with the fold speed of `branch` (a branch in the unbalance at one speed)."""
-    from tpjb.nonlinear.results import speed_response
-
     names = branch.metadata["bearings"]
     w_fold = float(branch.metadata["identity"]["speed_rad_s"]) * RPM
     ups = [f["p"] for f in branch.folds() if f["direction"] == "max"]
+    label = f"fold: {w_fold:.0f} rpm" + (f" at {ups[0] / OZ_IN:.2f} oz in" if ups else "")
     fig, axes = new_figure(1, len(names), size=(6.2 * len(names), 4.6))
     for b, name in enumerate(names):
         ax = axes[0, b]
-        C = branch.metadata["clearances_m"][b]
-        for label, r in ramps.items():
-            s = speed_response(r, b)
-            ax.plot(s["speed"] * RPM, s["half_pp"] / C, lw=0.9, label=label)
-        ax.axvline(w_fold, color="tab:red", ls=":", lw=1.2,
-                   label=f"fold: {w_fold:.0f} rpm" + (f" at {ups[0] / OZ_IN:.2f} oz in" if ups
-                                                       else ""))
+        _ramps_panel(ax, ramps, branch, b, label)
         ax.set_title(name, fontsize=10)
-        ax.set_xlabel("speed [rpm]")
-        ax.set_ylabel("half peak-to-peak / C_b")
         ax.legend(fontsize=7)
     fig.suptitle("jump case: run-downs jump up at the fold, the run-up stays on the large orbit",
                  fontsize=10)
@@ -142,8 +148,6 @@ def jump_case_figure(branch, ramps: dict, path, bearing: int = -1) -> str:
     compressor cases): left, the branch in the unbalance at one speed (half peak-to-peak / C_b,
     stable solid, unstable dashed, the fold marked); right, the ramps {label: MachineResult} at
     the fold's unbalance against speed, with the fold speed."""
-    from tpjb.nonlinear.results import speed_response
-
     names = branch.metadata["bearings"]
     b = bearing % len(names)
     C = branch.metadata["clearances_m"][b]
@@ -167,12 +171,7 @@ def jump_case_figure(branch, ramps: dict, path, bearing: int = -1) -> str:
     ax.set_title(f"{names[b]}: periodic orbits at {w_fold:.0f} rpm", fontsize=10)
     ax.legend(fontsize=8)
     ax = axes[0, 1]
-    for label, r in ramps.items():
-        s = speed_response(r, b)
-        ax.plot(s["speed"] * RPM, s["half_pp"] / C, lw=0.9, label=label)
-    ax.axvline(w_fold, color="tab:red", ls=":", lw=1.2, label=f"fold speed {w_fold:.0f} rpm")
-    ax.set_xlabel("speed [rpm]")
-    ax.set_ylabel("half peak-to-peak / C_b")
+    _ramps_panel(ax, ramps, branch, b, f"fold speed {w_fold:.0f} rpm")
     ax.set_title(f"{names[b]}: ramps at {ups[0]:.2f} oz in" if ups else names[b], fontsize=10)
     ax.legend(fontsize=8)
     return save(fig, path, metadata={"Date": None} if str(path).endswith(".svg") else None)
