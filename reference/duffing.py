@@ -387,11 +387,10 @@ def ramp_amplitudes(duffing: Duffing, w0: float, w1: float, rate: float, x0,
     k = np.arange(cycles + 1) * 2.0 * math.pi
     # phi(t) = 2 pi k: the root of s t^2 / 2 + w0 t - 2 pi k = 0 nearer zero
     tk = 2.0 * k / (w0 + np.sqrt(w0 * w0 + 2.0 * s * k))
-    F, z, g = duffing.force, duffing.zeta, duffing.gamma
+    F = duffing.force
 
-    def fun(t, y):
-        return np.array([y[1], F * math.cos(w0 * t + 0.5 * s * t * t)
-                         - 2.0 * z * y[1] - y[0] - g * y[0]**3])
+    def fun(t, y):                    # the oscillator's own field, forced at the phase phi(t)
+        return duffing.rhs(0.0, y, 0.0, F * math.cos(w0 * t + 0.5 * s * t * t))
 
     t_eval = np.concatenate([np.linspace(tk[i], tk[i + 1], samples, endpoint=False)
                              for i in range(cycles)])
