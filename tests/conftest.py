@@ -11,7 +11,10 @@ cannot import each other: what two folders share is a fixture here).
     reference_rhs(system, t, y) -> dy/dt of a bearing-only `BearingSystem` assembled with the
                                 NumPy film oracle, pivot and pad references (static and rotating load)
     fixtures: `cli_outcome` (session) -> run_cli, `wall_budget_cm` (session) -> wall_budget,
-              `reference_bearing_rhs` (session) -> reference_rhs
+              `reference_bearing_rhs` (session) -> reference_rhs,
+              `hardening_duffing_branch` (session) -> (Duffing, Continuation): the Duffing
+              reference x'' + 0.1 x' + x + 0.1 x^3 = 0.25 cos(w t) continued in w over 1.0-1.3
+              (two folds, near 1.13 and 1.17), for tests that need a real folded branch
 """
 
 from __future__ import annotations
@@ -125,3 +128,14 @@ def reference_bearing_rhs():
     """`reference_rhs` (module docstring): the independent bearing-only assembly that
     tests/nonlinear/test_system.py and tests/linear/test_inlet_linear.py compare the rhs with."""
     return reference_rhs
+
+
+@pytest.fixture(scope="session")
+def hardening_duffing_branch():
+    from tpjb.nonlinear.continuation import Settings, continue_branch
+    from tpjb.reference.duffing import Duffing, DuffingFlow
+
+    d = Duffing(0.05, 0.1, 0.25)
+    c = continue_branch(DuffingFlow(d), d.linear_state(1.0), 1.0, 1.3,
+                        Settings(ds=0.05, ds_max=0.3, max_points=300, parameter_scale=0.1))
+    return d, c

@@ -9,8 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tpjb.nonlinear.continuation import Settings, continue_branch
-from tpjb.reference.duffing import Duffing, DuffingFlow, ramp_amplitudes, steady_state
+from tpjb.reference.duffing import Duffing, ramp_amplitudes, steady_state
 from tpjb.validation.studies.transient.jump_map_runs import fold_from_ramps
 
 # a hardening oscillator with a bistable band of about 3 % (folds near w = 1.13 and 1.16)
@@ -19,9 +18,9 @@ RATES = (4e-4, 2e-4, 1e-4)           # frequency per unit time: 4e-4 crosses the
 
 
 @pytest.fixture(scope="module")
-def folds():
-    c = continue_branch(DuffingFlow(D), D.linear_state(1.0), 1.0, 1.3,
-                        Settings(ds=0.05, ds_max=0.3, max_points=300, parameter_scale=0.1))
+def folds(hardening_duffing_branch):
+    d, c = hardening_duffing_branch
+    assert d == D
     return sorted(pt.p for pt in c.points if pt.kind == "fold")
 
 
