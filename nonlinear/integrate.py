@@ -69,6 +69,16 @@ The fast path (control[CTL_METHOD] = 1 + index into `tableaus.METHODS`; `integra
   f ~ a^{3/2}; README performance notes): halving the step cap does not reduce it. That is why
   the reference path stays the default (tests/nonlinear/test_fast_path.py
   checks the fast path's error bound; tests/benchmarks/test_fast_path_benchmark.py times both);
+* the step cap of machine runs: FAST_MACHINE_CAP_FACTOR (4) times the tolerance's (1/100 ->
+  1/25 of a revolution), with the per-revolution extrema refined between steps (`step_stats`,
+  "Refined extrema"): the cap of 1/100 guarded the sampling of those extrema; at 1/25 the error
+  control sets the step (the compressor startup takes the same steps with a cap of 1/10).
+  Measured on that startup against a converged reference-path run (README performance notes):
+  records 1.5e-4 C (reference path 2.4e-4 C), per-revolution largest radius 2.1e-3 C
+  (6.4e-4 C), peak pivot loads 2.6e-3 of the largest (9.5e-4), least film 1.7e-3 C (7.7e-4 C),
+  the largest differences in the start transient's first 20 revolutions; a run's steps depend
+  on the ends of its calls (a fresh Jacobian and no controller memory at each call; a call's
+  end cuts a step): a resumed run equals the uninterrupted one through the same chunk ends;
 * a record that does not fit its buffer stops the run after the step that contained its time
   (RUN_BUFFER_FULL; the reference path stops on that time).
 
@@ -568,6 +578,11 @@ INTEGRATORS = ("fast", "reference")
 FAST_METHOD = "ROS34PW2"
 FAST_JAC_AGE = 8.0
 FAST_RTOL_FACTOR = 1.0
+# the fast path's step cap on machine runs: this factor times the tolerance's h_max_fraction
+# (1/100 -> 1/25 of a revolution): its per-step extrema are refined between steps
+# (`step_stats.machine_step_stats`), so the cap no longer guards their sampling (README
+# performance notes: the step is then set by the error control)
+FAST_MACHINE_CAP_FACTOR = 4.0
 METHOD_DESCRIPTIONS = {
     "reference": "ode23s (Rosenbrock 2(3), L-stable, error control)",
     "fast": f"{FAST_METHOD} (Rosenbrock-W 3(2), L-stable, error control at "

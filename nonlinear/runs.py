@@ -54,8 +54,8 @@ import numpy as np
 from tpjb.nonlinear.errors import DamageLimitError, InputError, SimulationError
 from tpjb.nonlinear.film import OUT_HMIN
 from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_H, C_JAC, C_NREC,
-                                      C_REJECT, C_STEPS, C_T, C_TOUT, CTL_SIZE, N_COUNTERS,
-                                      METHOD_DESCRIPTIONS, N_PAD_STATS, N_VEC, RUN_CONTACT,
+                                      C_REJECT, C_STEPS, C_T, C_TOUT, CTL_SIZE,
+                                      FAST_MACHINE_CAP_FACTOR, N_COUNTERS, METHOD_DESCRIPTIONS, N_PAD_STATS, N_VEC, RUN_CONTACT,
                                       RUN_DAMAGE, RUN_DONE, RUN_MESSAGES, Tolerance,
                                       check_integrator, path_control, rosenbrock, state_scales)
 from tpjb.nonlinear.problems import CONTACT_BEARING_STRIDE, bearing_problem, machine_problem
@@ -64,7 +64,8 @@ from tpjb.nonlinear.results import (STATUS_FINISHED, STATUS_RUNNING, STATUS_STOP
                                     software_version)
 from tpjb.nonlinear.step_stats import (CP_BEARING, CP_PAD, DMG_COLUMN, DMG_FLAG, DMG_FLOW, DMG_PMAX, DMG_SPEED, DMG_T,
                                        EPISODE_LOADED, EV_FRICTION_ENERGY, EV_HSIG_MIN,
-                                       EV_IMPULSE, EV_PA_MAX, BearingRecords, MachineRecords,
+                                       EV_IMPULSE, EV_PA_MAX, RF_ON, BearingRecords,
+                                       MachineRecords,
                                        bearing_stats, contact_events, contact_stats,
                                        contact_step, has_contact, machine_stats, records)
 from tpjb.nonlinear.system import FORCE_FX, FORCE_FY
@@ -550,7 +551,9 @@ class MachineIntegrator(Integrator):
         n_rec = min(int((self.t_end - self.t0) / self.dt_out) + 2, max_records)
         npad = sum(system.layout.pad_counts)
         nb = len(system.blocks)
-        self.stats = machine_stats(n_rev, nb, npad, contact_stats(system.blocks))
+        # the fast path's larger steps (FAST_MACHINE_CAP_FACTOR): its sampled extrema refined
+        self.stats = machine_stats(n_rev, nb, npad, contact_stats(system.blocks),
+                                   refine=self.integrator == "fast")
         self.records = records(MachineRecords, n_rec, state=ny, pivot_load=npad, h_min=npad,
                                film_force=2 * nb)
         self.problem = machine_problem(system, self.stats, self.records)
@@ -575,8 +578,9 @@ class MachineIntegrator(Integrator):
         from tpjb.nonlinear.machine_system import MP_ALPHA, MP_OMEGA0, MP_OMEGA1
 
         mp = self.system.mp
+        cap = tol.h_max_fraction * (FAST_MACHINE_CAP_FACTOR if self.integrator == "fast" else 1.0)
         return np.array([tol.rtol, math.inf, tol.h_min, self.dt_out, self.t0,
-                         1e-13 * max(t_end, 1e-3), tol.h_max_fraction,
+                         1e-13 * max(t_end, 1e-3), cap,
                          mp[MP_OMEGA0], mp[MP_ALPHA], mp[MP_OMEGA1]])
 
     def _metadata(self) -> dict:
@@ -624,6 +628,12 @@ class MachineIntegrator(Integrator):
     def _run_identity(self) -> dict:
         return {"t_end_s": self.t_end, "dt_out_s": self.dt_out}
 
+    def _stats_tail(self) -> dict:
+        flags, values = self.stats.refine
+        if flags[RF_ON] == 0.0:           # the reference path: checkpoints as before
+            return {}
+        return {"refine_flags": flags.tolist(), "refine_values": values[:2].tolist()}
+
     def _restore_stats(self, ck, state: dict) -> None:
         nr = ck.rev_time.shape[0]   # every revolution reached so far (rev_time >= 0)
         st = self.stats
@@ -631,6 +641,10 @@ class MachineIntegrator(Integrator):
         st.rev_speed[:nr] = ck.rev_speed
         st.journal[:nr] = ck.rev_journal
         st.pads.pads[:, :nr] = ck.rev_pads
+        if "refine_flags" in state:
+            flags, values = st.refine
+            flags[:] = state["refine_flags"]
+            values[:2] = np.array(state["refine_values"], dtype=float).reshape(2, -1)
 
 
 def _save_checkpoint(result, path) -> None:

@@ -27,12 +27,30 @@ N_MJ] (columns MJ_*: the same relative to the housing [m], and the film force F_
 [N]); revolution = floor(shaft angle / 2 pi), with rev_time / rev_speed (n_rev,) the time [s] and
 speed [rad/s] of the revolution's first step (rev_time < 0: not reached yet).
 
+Refined extrema (machine runs of the fast integrator path; MachineStats.refine on)
+----------------------------------------------------------------------------------
+Taken at the accepted steps only, a maximum is missed by up to v (1 - cos(pi / N)) for a whirl
+sampled N times a revolution (7.9e-3 v at N = 25): that sampling, not the error control, is
+what a step cap of 1/100 revolution guarded. With the refinement on, each quantity's last three
+step-end samples (journal radius, x, y and film force x, y per bearing; pivot load and least
+film per pad) are kept, and where the middle one is a strict sampled extremum the extremum of
+the parabola through the three (`parabola_extremum`) raises the revolution's maximum (or lowers
+its minimum; a pivot load's minimum is kept >= 0, the Hertz law's range). A quadratic
+interpolant is within max|v'''| d^3 / (9 sqrt 3) of a smooth v over samples spaced d (1.0e-3 of
+a whirl's amplitude at N = 25; the vertex's own error is O(d^4):
+tests/nonlinear/test_refined_extrema.py). The refined value belongs to the revolution of the
+middle sample. The rattle spike, the unloaded time and the impact count are not refined (error
+control makes the steps small at closures and separations). Off (the reference path, bearing-only
+runs): the statistics are bit for bit those of the step ends. A checkpoint of a run with the
+refinement on carries the two held samples (`runs.MachineIntegrator`).
+
 Packing (namedtuples: attribute names in Python, unpacked by position in the kernels)
 -----------------------------------------------------------------------------------
     PadStats(pads (N_PAD_STATS, n_rev, n_pads), episode int64 (n_pads,) EPISODE_* states,
              episode_max (2, n_pads) rows EM_*)
     BearingStats(t0 [s], period T [s], journal (n_rev, N_J), pads PadStats)
-    MachineStats(rev_time (n_rev,), rev_speed (n_rev,), journal (n_rev, n_b, N_MJ), pads PadStats)
+    MachineStats(rev_time (n_rev,), rev_speed (n_rev,), journal (n_rev, n_b, N_MJ), pads PadStats,
+                 contact ContactStats, refine (flags (N_RF,), values (3, n_q)): "Refined extrema")
     BearingRecords(t (n_rec,), state (n_rec, n_y), pivot_load (n_rec, n_pads),
                    h_min (n_rec, n_pads), film_force (n_rec, 2))
     MachineRecords(t, speed (n_rec,), state, pivot_load, h_min (n_rec, n_pads_total),
@@ -94,7 +112,19 @@ MJ_RMAX, MJ_XMIN, MJ_XMAX, MJ_YMIN, MJ_YMAX, MJ_FXMIN, MJ_FXMAX, MJ_FYMIN, MJ_FY
 N_MJ = 9
 PadStats = namedtuple("PadStats", "pads episode episode_max")
 BearingStats = namedtuple("BearingStats", "t0 period journal pads contact")
-MachineStats = namedtuple("MachineStats", "rev_time rev_speed journal pads contact")
+MachineStats = namedtuple("MachineStats", "rev_time rev_speed journal pads contact refine")
+# refinement of the sampled extrema (`machine_step_stats`, "Refined extrema" in the module
+# docstring): refine = (flags float64[N_RF], values float64[3, n_q]); flags RF_ON (1: on),
+# RF_COUNT (samples held, 0..2), RF_T0 / RF_T1 the times [s] of the two held samples, RF_REV1
+# the revolution of the later one; values rows: the samples k-1, k and the new one k+1; per
+# bearing b the quantities 5 b + Q_* (journal radius, x, y, film force x, y), then per pad
+# column kk 5 n_b + 2 kk + (Q_PIVOT, Q_HMIN)
+RF_ON, RF_COUNT, RF_T0, RF_T1, RF_REV1 = range(5)
+N_RF = 5
+Q_R, Q_X, Q_Y, Q_FX, Q_FY = range(5)
+N_QB = 5
+Q_PIVOT, Q_HMIN = range(2)
+N_QP = 2
 ContactStats = namedtuple("ContactStats", "params open events count damage")
 # contact statistics: per-pad parameters (rows of params): contact model on (1) / off (0), flow
 # pressure [Pa], journal radius [m], roughness sigma [m], bearing index, pad index in the bearing
@@ -171,13 +201,18 @@ def bearing_stats(t0: float, period: float, n_rev: int, n_pads: int,
 
 
 def machine_stats(n_rev: int, n_bearings: int, n_pads: int,
-                  contact: ContactStats | None = None) -> MachineStats:
-    """Empty machine statistics (rev_time = -1: revolution not reached)."""
+                  contact: ContactStats | None = None, refine: bool = False) -> MachineStats:
+    """Empty machine statistics (rev_time = -1: revolution not reached); `refine`: the sampled
+    extrema refined between steps (module docstring, "Refined extrema")."""
     journal = np.zeros((n_rev, n_bearings, N_MJ))
     journal[:, :, [MJ_RMAX, MJ_XMAX, MJ_YMAX, MJ_FXMAX, MJ_FYMAX]] = -np.inf
     journal[:, :, [MJ_XMIN, MJ_YMIN, MJ_FXMIN, MJ_FYMIN]] = np.inf
+    flags = np.zeros(N_RF)
+    flags[RF_ON] = 1.0 if refine else 0.0
+    values = np.zeros((3, N_QB * n_bearings + N_QP * n_pads))
     return MachineStats(np.full(n_rev, -1.0), np.zeros(n_rev), journal,
-                        pad_stats(n_rev, n_pads), _contact_or_none(contact, n_pads))
+                        pad_stats(n_rev, n_pads), _contact_or_none(contact, n_pads),
+                        (flags, values))
 
 
 def _contact_or_none(contact, n_pads: int) -> ContactStats:
@@ -427,10 +462,11 @@ def bearing_record(i, t, y, records, pivot_f, out2):
 def machine_step_stats(t, h, y, rotor, hmat, works, journal, stats):
     """Per-revolution statistics (revolution = floor(shaft angle / 2 pi)) at an accepted step
     ending at (t, y). rotor, hmat, works as `machine_system.machine_rhs`; journal (4,) scratch;
-    stats `MachineStats`. Contact events (`contact_step`) at every step; returns the damage flag
+    stats `MachineStats`. Contact events (`contact_step`) at every step; with the refinement on,
+    the extrema of the step before are refined (`_refine_extrema`). Returns the damage flag
     (1: stop)."""
     mp, omega, two_zeta_omega, gyro, grav, unb, phij = rotor
-    rev_time, rev_speed, mjst, pads_stats, cst = stats
+    rev_time, rev_speed, mjst, pads_stats, cst, refine = stats
     w, wdot, angle = speed_at(t, mp)
     stop = 0
     kk = 0
@@ -447,8 +483,10 @@ def machine_step_stats(t, h, y, rotor, hmat, works, journal, stats):
         rev_speed[rev] = w
     m = phij.shape[2]
     ns = hmat.shape[2]
+    flags, qv = refine
+    nb = phij.shape[0]
     kk = 0
-    for b in range(phij.shape[0]):
+    for b in range(nb):
         journal_state(y, phij, hmat, b, m, ns, journal)
         x = journal[JOURNAL_X]
         yy = journal[JOURNAL_Y]
@@ -466,8 +504,88 @@ def machine_step_stats(t, h, y, rotor, hmat, works, journal, stats):
         st[MJ_FYMIN] = min(st[MJ_FYMIN], force[FORCE_FY])
         st[MJ_FYMAX] = max(st[MJ_FYMAX], force[FORCE_FY])
         _pad_stats(rev, kk, h, pivot_f, out2, pads_stats)
+        if flags[RF_ON] != 0.0:
+            q = N_QB * b
+            qv[2, q + Q_R] = r
+            qv[2, q + Q_X] = x
+            qv[2, q + Q_Y] = yy
+            qv[2, q + Q_FX] = force[FORCE_FX]
+            qv[2, q + Q_FY] = force[FORCE_FY]
+            for k in range(pivot_f.shape[0]):
+                q = N_QB * nb + N_QP * (kk + k)
+                qv[2, q + Q_PIVOT] = pivot_f[k]
+                qv[2, q + Q_HMIN] = out2[k, OUT_HMIN]
         kk += pivot_f.shape[0]
+    if flags[RF_ON] != 0.0:
+        _refine_extrema(t, rev, nb, kk, flags, qv, mjst, pads_stats[0])
     return stop
+
+
+@njit(cache=True)
+def parabola_extremum(t0, v0, t1, v1, t2, v2, sense):
+    """The extremum of the parabola through (t0, v0), (t1, v1), (t2, v2) (t0 < t1 < t2) when v1
+    is a strict sampled extremum of that kind (sense = 1: v1 > v0, v1 >= v2, concave parabola, a
+    maximum; sense = -1: the mirror, a minimum) and the parabola's vertex lies in [t0, t2];
+    else v1. Newton form: p(t) = v0 + d1 (t - t0) + a (t - t0)(t - t1), d1 = (v1 - v0) / (t1 -
+    t0), a = ((v2 - v1) / (t2 - t1) - d1) / (t2 - t0); vertex t* = (t0 + t1) / 2 - d1 / (2 a)."""
+    u0 = sense * v0
+    u1 = sense * v1
+    u2 = sense * v2
+    if not (u1 > u0 and u1 >= u2):
+        return v1
+    d1 = (v1 - v0) / (t1 - t0)
+    a = ((v2 - v1) / (t2 - t1) - d1) / (t2 - t0)
+    if not sense * a < 0.0:
+        return v1
+    ts = 0.5 * (t0 + t1) - d1 / (2.0 * a)
+    if ts < t0 or ts > t2:
+        return v1
+    return v0 + d1 * (ts - t0) + a * (ts - t0) * (ts - t1)
+
+
+@njit(cache=True)
+def _refine_extrema(t, rev, nb, npads, flags, qv, mjst, pst):
+    """With the samples k-1, k (held) and k + 1 (this step, qv row 2): where sample k is a
+    strict extremum of a quantity, the extremum of the parabola through the three
+    (`parabola_extremum`) raises (lowers) its revolution's maximum (minimum); then the samples
+    shift (k, k+1 held)."""
+    if flags[RF_COUNT] >= 2.0:
+        t0 = flags[RF_T0]
+        t1 = flags[RF_T1]
+        r1 = int(flags[RF_REV1])
+        if 0 <= r1 < mjst.shape[0] and t0 < t1 < t:
+            for b in range(nb):
+                q = N_QB * b
+                st = mjst[r1, b]
+                st[MJ_RMAX] = max(st[MJ_RMAX], _vertex(q + Q_R, t0, t1, t, qv, 1.0))
+                st[MJ_XMAX] = max(st[MJ_XMAX], _vertex(q + Q_X, t0, t1, t, qv, 1.0))
+                st[MJ_XMIN] = min(st[MJ_XMIN], _vertex(q + Q_X, t0, t1, t, qv, -1.0))
+                st[MJ_YMAX] = max(st[MJ_YMAX], _vertex(q + Q_Y, t0, t1, t, qv, 1.0))
+                st[MJ_YMIN] = min(st[MJ_YMIN], _vertex(q + Q_Y, t0, t1, t, qv, -1.0))
+                st[MJ_FXMAX] = max(st[MJ_FXMAX], _vertex(q + Q_FX, t0, t1, t, qv, 1.0))
+                st[MJ_FXMIN] = min(st[MJ_FXMIN], _vertex(q + Q_FX, t0, t1, t, qv, -1.0))
+                st[MJ_FYMAX] = max(st[MJ_FYMAX], _vertex(q + Q_FY, t0, t1, t, qv, 1.0))
+                st[MJ_FYMIN] = min(st[MJ_FYMIN], _vertex(q + Q_FY, t0, t1, t, qv, -1.0))
+            for kk in range(npads):
+                q = N_QB * nb + N_QP * kk
+                pst[P_MAX, r1, kk] = max(pst[P_MAX, r1, kk],
+                                         _vertex(q + Q_PIVOT, t0, t1, t, qv, 1.0))
+                pst[P_MIN, r1, kk] = min(pst[P_MIN, r1, kk],
+                                         max(0.0, _vertex(q + Q_PIVOT, t0, t1, t, qv, -1.0)))
+                pst[P_HMIN, r1, kk] = min(pst[P_HMIN, r1, kk],
+                                          _vertex(q + Q_HMIN, t0, t1, t, qv, -1.0))
+    for q in range(qv.shape[1]):
+        qv[0, q] = qv[1, q]
+        qv[1, q] = qv[2, q]
+    flags[RF_T0] = flags[RF_T1]
+    flags[RF_T1] = t
+    flags[RF_REV1] = rev
+    flags[RF_COUNT] = min(2.0, flags[RF_COUNT] + 1.0)
+
+
+@njit(cache=True)
+def _vertex(q, t0, t1, t2, qv, sense):
+    return parabola_extremum(t0, qv[0, q], t1, qv[1, q], t2, qv[2, q], sense)
 
 
 @njit(cache=True)

@@ -121,8 +121,10 @@ def test_machine_settles_onto_its_weight(tmp_path):
     assert r.film_force[last, 1].mean() < 0 < r.film_force[last, 3].mean()
 
 
-def test_machine_run_resumes_from_checkpoint(tmp_path):
-    """An interrupted run continued from its checkpoint ends where the uninterrupted run does."""
+@pytest.mark.parametrize("integrator", ["reference", "fast"])
+def test_machine_run_resumes_from_checkpoint(tmp_path, integrator):
+    """An interrupted run continued from its checkpoint ends where the uninterrupted run does
+    (the fast path: also its refined extrema, whose two held samples the checkpoint carries)."""
     from tpjb.nonlinear.machine_system import MachineSystem
     from tpjb.nonlinear.rotor import Unbalance
     from tpjb.nonlinear.runs import MachineIntegrator
@@ -133,15 +135,18 @@ def test_machine_run_resumes_from_checkpoint(tmp_path):
                        cutoff=1980.0)           # 3 x top speed: checkpoint mechanics only
     y0 = np.zeros(ms.layout.size)
     t_end = 0.08
-    full = run_machine(ms, y0, t_end, chunks=4, progress=False)
+    full = run_machine(ms, y0, t_end, chunks=4, progress=False, integrator=integrator)
     # "interrupted" run: the first half by hand, checkpoint written as run_machine writes it
-    integ = MachineIntegrator(ms, y0, t_end)
+    integ = MachineIntegrator(ms, y0, t_end, integrator=integrator)
     n_out = int(round(t_end / integ.dt_out))
-    integ.advance(round(n_out * 2 / 4) * integ.dt_out)
+    # through the chunk ends run_machine uses: the fast path starts every call afresh (new
+    # Jacobian, no controller memory) and a chunk end cuts a step, so its steps depend on them
+    for i in (1, 2):
+        integ.advance(round(n_out * i / 4) * integ.dt_out)
     ck = str(tmp_path / "ck.npz")
     integ.result("running", "", {"resume": integ.resume_state()}).save(ck)
     resumed = run_machine(ms, y0 + 1.0, t_end, chunks=4, progress=False, checkpoint=ck,
-                          resume=True)   # y0 + 1 is ignored: the checkpoint's state is used
+                          resume=True, integrator=integrator)   # y0 + 1 ignored: checkpoint's
     assert resumed.t.shape == full.t.shape
     # the checkpoint holds the loop's whole state between steps (time, step to try, output
     # index, counters, statistics, episode flags) and the state is the last record, at the
