@@ -13,18 +13,41 @@ the largest difference of the outputs:
   path, the same start for both): the recorded journal positions (fraction of the clearance) and
   pivot loads (fraction of the largest).
 
+The extra info also gives, for each path, the per-part cost breakdown of its run (issue 20,
+item 1: `profile_reference`, `profile_fast`, from tests/benchmarks/step_profile.py, whose
+docstring defines the parts, which counts are exact and which derived): RHS, Jacobian, LU,
+solves, statistics and records and the remainder, as fractions of the run's wall and in
+microseconds per step and per revolution, from unit costs timed (compiled loops) at the
+reference run's last recorded state, with the system of the run, after both runs.
+
 Targets of issue 20 (not asserted: the machine's two cores are shared): startup <= 10 s with a
 ratio >= 4, Table-1 50 revolutions <= 0.25 s. The accuracy at which the paths are compared is
 that of their common default tolerance, at which the fast path's error is the larger one
 (`integrate` docstring): the differences reported are mostly the fast path's error.
 """
 
+import importlib.util
+import os
+import sys
 import time
 
 import numpy as np
 
 from tpjb.nonlinear.step_stats import MJ_RMAX
 from tpjb.reference.units import LBF, OZ_IN, RPM
+
+
+def _step_profile():
+    """tests/benchmarks/step_profile.py as a module (test modules cannot import each other under
+    --import-mode=importlib)."""
+    name = "step_profile"
+    if name not in sys.modules:
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "step_profile.py")
+        spec = importlib.util.spec_from_file_location(name, path)
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[name] = mod
+        spec.loader.exec_module(mod)
+    return sys.modules[name]
 
 
 def _solver_info(r) -> dict:
@@ -63,6 +86,19 @@ def test_fast_path_compressor_startup(benchmark):
     info["max_rev_radius_difference_over_C"] = float(d_rev.max())
     info["max_rev_radius_over_C"] = float((ref.rev_journal[:, :, MJ_RMAX] / C).max())
     info["max_record_difference_over_C"] = float(d_rec.max())
+    # the breakdown: unit costs at the reference run's last record, the system of the run
+    from tpjb.linear.statespace import unbalance_at
+    from tpjb.nonlinear.runs import MachineIntegrator
+    from tpjb.validation.pipeline.machine_runs import machine_case, machine_system
+
+    unb = (unbalance_at(machine_case(args[0]).machine, "impeller", args[1]),)
+    ms = machine_system(args[0], args[2:], unb)
+    assert ms.layout.size == ref.state.shape[1]
+    t_last = float(ref.t[-1])
+    integ = MachineIntegrator(ms, ref.state[-1], t_last + 1.0, t0=t_last)
+    prof = _step_profile()
+    for path, r, wall in (("reference", ref, wall_ref), ("fast", fast, wall_fast)):
+        info[f"profile_{path}"] = prof.profile(integ, r, path, run_wall_s=wall, repeats=7)
 
 
 def test_fast_path_table1_orbit_50_revolutions(benchmark):
@@ -96,3 +132,10 @@ def test_fast_path_table1_orbit_50_revolutions(benchmark):
                                                          - ref.state[:, :2]).max() / C)
     info["max_pivot_load_difference_over_max"] = float(
         np.abs(fast.pivot_load - ref.pivot_load).max() / np.abs(ref.pivot_load).max())
+    # the breakdown: unit costs at the reference run's last record
+    from tpjb.nonlinear.runs import BearingIntegrator
+
+    integ = BearingIntegrator(system, ref.state[-1], t0=float(ref.t[-1]), max_revolutions=1)
+    prof = _step_profile()
+    for path, r, wall in (("reference", ref, wall_ref), ("fast", fast, wall_fast)):
+        info[f"profile_{path}"] = prof.profile(integ, r, path, run_wall_s=wall, repeats=7)
