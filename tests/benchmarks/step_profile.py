@@ -210,7 +210,7 @@ def unit_costs(integ, h: float, target_s: float = 0.02, repeats: int = 5) -> dic
     hg = h * FAST_GAMMA
     out["factor_fast"] = la(LA_KIN_FACTOR, hg, nr, b0)
     out["solve_fast"] = la(LA_KIN_SOLVE, hg, nr, b0)
-    prob(PART_RHS)                                          # the statistics read the evaluation at (t, y)
+    prob(PART_RHS)                          # the statistics read the evaluation at (t, y)
     out["step_stats"] = prob(PART_STEP_STATS)
     out["record"] = prob(PART_RECORD)
     return out

@@ -21,7 +21,13 @@ PINNED = {
     # halving the step (error target / 8 for the h^3 local error of Rosenbrock 2(3)) moves a
     # converged orbit by O(err) ~ 1e-5; orbit sizes and pivot loads are reported to ~3 figures,
     # so a converged result moves by < 0.5 %. Expected change 0.
-    "step-convergence": {"orbit_change_*": (0.0, 0.005), "halfpp_change_*": (0.0, 0.005),
+    # The fast path (ROS34PW2, suffix _fast) is judged alike: its embedded estimate is also
+    # err ~ h^3, so the same target / 8 halves its step; its patterns come first (the first
+    # matching pattern applies) so that a fast-path metric that drops out fails the test.
+    "step-convergence": {"orbit_change_*_fast": (0.0, 0.005), "halfpp_change_*_fast": (0.0, 0.005),
+                         "pivot_change_*_fast": (0.0, 0.005), "spike_change_*_fast": (0.0, 0.005),
+                         "step_ratio_error_*_fast": (0.0, 0.25),
+                         "orbit_change_*": (0.0, 0.005), "halfpp_change_*": (0.0, 0.005),
                          "pivot_change_*": (0.0, 0.005), "spike_change_*": (0.0, 0.005),
                          # local error ~ h^3: a target / 8 halves the step, asymptotically
                          # exactly; the controller's safety factors and rejected steps leave it

@@ -1,10 +1,14 @@
-"""Study `step-convergence`: the Table-1 orbit does not change when the integration step is halved.
+"""Study `step-convergence`: the Table-1 orbit does not change when the integration step is halved,
+on both integrator paths.
 
-The transient integrator (`tpjb.nonlinear.integrate`, L-stable Rosenbrock 2(3) with error control)
-sets its step from the local error estimate, err ~ h^3; `Tolerance.halved()` divides the error
-target by 8 and the largest step by 2, which halves the step. Each rotating load is run twice from
-the same static equilibrium for the same number of revolutions, at the default tolerance and at the
-halved one, and the last revolution is compared:
+The transient integrator (`tpjb.nonlinear.integrate`) sets its step from the local error estimate.
+On the reference path (L-stable Rosenbrock 2(3), ode23s, the default) err ~ h^3; on the fast path
+(`integrator="fast"`: ROS34PW2, an L-stable Rosenbrock-W 3(2) pair with the Jacobian kept over
+several steps, predictive step control and dense-output records, the `integrate` docstring "The
+fast path") the embedded estimate is also err ~ h^3. For both, `Tolerance.halved()` divides the
+error target by 8 and the largest step by 2, which halves the step. Each rotating load is run on
+each path twice from the same static equilibrium for the same number of revolutions, at the
+default tolerance and at the halved one, and the last revolution is compared:
 
 * ``orbit_change_<F>`` = |r_max(h/2) / r_max(h) - 1| (largest journal radius) and
   ``halfpp_change_<F>`` (largest half peak-to-peak excursion): tolerance 0.005 (the orbit studies
@@ -17,11 +21,17 @@ halved one, and the last revolution is compared:
   closures are resolved by the accepted steps; tolerance 0.005 (0 when no pad separates);
 * ``step_ratio_error_<F>`` = |mean step(h) / mean step(h/2) - 2| / 2: shows that the halved run
   really used half the step, tolerance 0.25 (the step follows the error estimate, whose ratio is
-  2 only asymptotically; a quarter of the factor still means 'about half').
+  2 only asymptotically; a quarter of the factor still means 'about half');
+* the same five for the fast path, named with the suffix ``_fast`` (``orbit_change_<F>_fast``,
+  ...), judged at the same tolerances (the same precision of the reported results; the same
+  h^3 estimate, so the same factor 2 of the step).
 
-Reported (not judged): the fast eigenvalues of the system at the static equilibrium
-(``lambda_max_abs`` [1/s], largest |eigenvalue| of the finite-difference Jacobian), the mean and
-smallest accepted steps, and ``explicit_stability_ratio`` = mean step * |lambda_max| / 2.785 (how many
+Reported (not judged): ``fast_vs_reference_<F>`` = |r_max(fast) / r_max(reference) - 1| at the
+default tolerance (the two paths' difference on the orbit size; at the same rtol the fast path's
+error is the larger one, `integrate` docstring); the fast eigenvalues of the system at the static
+equilibrium (``lambda_max_abs`` [1/s], largest |eigenvalue| of the finite-difference Jacobian),
+the mean accepted steps (``mean_step_<F>_s``, ``mean_step_<F>_fast_s``), and
+``explicit_stability_ratio_<F>`` (and ``_fast``) = mean step * |lambda_max| / 2.785 (how many
 times the classical RK4 stability limit the implicit method's mean step is; > 1 means an explicit
 method would have been unstable at that step).
 quick: 2000 lbf only, 6 revolutions; full: 1000, 2000, 3000 lbf, 10 revolutions.
@@ -47,24 +57,37 @@ def fast_eigenvalues(system, y0) -> np.ndarray:
     return ev[np.argsort(-np.abs(ev))]
 
 
-def _run(system, y0, revolutions, tol):
+def _run(system, y0, revolutions, tol, integrator="reference"):
     r = run_orbit(system, y0, revolutions=revolutions, min_revolutions=revolutions,
-                  periodic_tol=1e-300, samples_per_rev=360, tolerance=tol, progress=False)
+                  periodic_tol=1e-300, samples_per_rev=360, tolerance=tol, progress=False,
+                  integrator=integrator)
     s = orbit_summary(r, 1)
     solver = r.metadata["solver"]
     mean_step = solver["t_end_s"] / solver["steps"]
     return s, mean_step, r
 
 
-def compare(rotating_lbf: float, revolutions: int, tol: Tolerance = Tolerance()) -> dict:
-    """Metrics of one rotating load (see module docstring)."""
-    system = table1_system(rotating_lbf * LBF)
-    y0, _ = static_equilibrium(system)
-    a, step_a, ra = _run(system, y0, revolutions, tol)
-    b, step_b, rb = _run(system, y0, revolutions, tol.halved())
+# the judged metrics of each path (module docstring) and their tolerances
+JUDGED = {"orbit_change": 0.005, "halfpp_change": 0.005, "pivot_change": 0.005,
+          "spike_change": 0.005, "step_ratio_error": 0.25}
+PATH_SUFFIX = {"reference": "", "fast": "_fast"}
+
+
+def compare(rotating_lbf: float, revolutions: int, tol: Tolerance = Tolerance(),
+            integrator: str = "reference", start=None) -> dict:
+    """Metrics of one rotating load on one integrator path (see module docstring); start: the
+    (system, y0) of that load, default built here (the static equilibrium)."""
+    if start is None:
+        system = table1_system(rotating_lbf * LBF)
+        y0, _ = static_equilibrium(system)
+    else:
+        system, y0 = start
+    a, step_a, ra = _run(system, y0, revolutions, tol, integrator)
+    b, step_b, rb = _run(system, y0, revolutions, tol.halved(), integrator)
     pa, pb = max(a["peak_pivot_load"]), max(b["peak_pivot_load"])
     spikes = [abs(sb / sa - 1.0) for sa, sb in zip(a["rattle_spike"], b["rattle_spike"]) if sa > 0]
     return {
+        "integrator": integrator,
         "orbit_change": abs(b["max_radius"] / a["max_radius"] - 1.0),
         "halfpp_change": abs(b["half_pp"] / a["half_pp"] - 1.0),
         "pivot_change": abs(pb / pa - 1.0),
@@ -90,16 +113,21 @@ def run(quick: bool = False) -> StudyResult:
     tolerances = {}
     table = []
     for F in loads:
-        m = compare(F, revolutions)
         tag = f"{int(F)}lbf"
-        for k in ("orbit_change", "halfpp_change", "pivot_change", "spike_change"):
-            metrics[f"{k}_{tag}"] = m[k]
-            tolerances[f"{k}_{tag}"] = 0.005
-        metrics[f"step_ratio_error_{tag}"] = m["step_ratio_error"]
-        tolerances[f"step_ratio_error_{tag}"] = 0.25
-        metrics[f"mean_step_{tag}_s"] = m["mean_step_s"]
-        metrics[f"explicit_stability_ratio_{tag}"] = m["mean_step_s"] * lam / RK4_REAL_LIMIT
-        table.append({"rotating_load_lbf": F, **m})
+        system_f = table1_system(F * LBF)
+        start = (system_f, static_equilibrium(system_f)[0])
+        by_path = {}
+        for path, suffix in PATH_SUFFIX.items():
+            m = by_path[path] = compare(F, revolutions, integrator=path, start=start)
+            for k, tol_k in JUDGED.items():
+                metrics[f"{k}_{tag}{suffix}"] = m[k]
+                tolerances[f"{k}_{tag}{suffix}"] = tol_k
+            metrics[f"mean_step_{tag}{suffix}_s"] = m["mean_step_s"]
+            metrics[f"explicit_stability_ratio_{tag}{suffix}"] = (m["mean_step_s"] * lam
+                                                                  / RK4_REAL_LIMIT)
+            table.append({"rotating_load_lbf": F, **m})
+        metrics[f"fast_vs_reference_{tag}"] = abs(by_path["fast"]["max_radius"]
+                                                  / by_path["reference"]["max_radius"] - 1.0)
     passed, msg = check(metrics, tolerances)
     return StudyResult("step-convergence", passed, metrics=metrics, tolerances=tolerances,
                        table=table, message=msg)
