@@ -42,7 +42,8 @@ J = jacobians and the result's records):
               fewer stages); fast path: factorisations <= A (W is refactored only when J is new
               or the step left the band [W_BAND_LO, W_BAND_HI] of its last factorisation, which
               the run does not count) and >= J: the breakdown uses the upper bound A and gives
-              the lower bound J as factorisations_at_least; records_dense =
+              the lower bound J as factorisations_at_least (and "bounds": the LU part and the
+              remainder at both ends, [J, A] factorisations); records_dense =
               rhs_stages - 3 A - S, the records interpolated inside a step (one evaluation each;
               exact with no contact-cut attempts), between 0 and records.
 
@@ -52,7 +53,11 @@ stats_records = S x step_stats + records x record, remainder = loop wall - those
 vector arithmetic, the error norm, step control and the loop's bookkeeping; with the fast
 path's upper bound on the factorisations it is a lower bound), and, when the run's own wall is
 given, outside_loop = run wall - loop wall (Python between the loop's calls: chunks,
-checkpoints, periodicity checks, result assembly). The loop wall is the result's
+checkpoints, periodicity checks, result assembly). The unit costs are the least of several
+loops, the run is timed once: on a machine whose cores are shared the run's wall carries the
+contention and the remainder grows; unit costs timed under more contention than the run can
+make it negative (so can the fast path's upper bound on the factorisations). The factorisation's
+cost does not depend on h (dense elimination; only the zeros of J skip work), nor do the others. The loop wall is the result's
 timing["wall_s"] (`runs.Integrator.advance`: the time inside `rosenbrock`). Reported as
 fractions of the total wall and in microseconds per accepted step and per revolution.
 
@@ -266,8 +271,14 @@ def breakdown(units: dict, result, integrator: str, problem, run_wall_s: float |
            "stats_records": c["step_stats"] * units["step_stats"] + c["records"] * units["record"]}
     if path == "fast":
         sec["lu"] += c["jacobians"] * units["kinematic_rows"]
+    # the one uncounted number, the fast path's factorisations: the LU part and the remainder
+    # between its bounds (reference path: exact, both bounds equal)
+    lu_least = c.get("factorisations_at_least", c["factorisations"])
+    lu_lo = sec["lu"] - (c["factorisations"] - lu_least) * units[f"factor_{path}"]
     loop_wall = float(result.timing["wall_s"])
     sec["remainder"] = loop_wall - sum(sec.values())
+    bounds = {"lu_s": [lu_lo, sec["lu"]],
+              "remainder_s": [sec["remainder"], sec["remainder"] + sec["lu"] - lu_lo]}
     total = loop_wall
     if run_wall_s is not None:
         sec["outside_loop"] = float(run_wall_s) - loop_wall
@@ -278,6 +289,7 @@ def breakdown(units: dict, result, integrator: str, problem, run_wall_s: float |
             "state": {k: units[k] for k in ("t_s", "n_y", "nr")},
             "unit_us": {k: v * us for k, v in units.items() if k not in ("t_s", "n_y", "nr")},
             "counts": c, "revolutions": revolutions, "loop_wall_s": loop_wall, "wall_s": total,
+            "bounds": bounds,
             "parts_s": sec,
             "fraction": {k: v / total for k, v in sec.items()},
             "per_step_us": {k: v * us / steps for k, v in sec.items()},

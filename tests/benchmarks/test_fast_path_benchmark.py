@@ -50,6 +50,16 @@ def _step_profile():
     return sys.modules[name]
 
 
+def _profiles(info, integ, ref, fast, wall_ref, wall_fast) -> None:
+    """info["profile_reference"], info["profile_fast"]: the breakdowns of both runs from one set
+    of unit costs at integ's state (h: the reference run's mean step)."""
+    sp = _step_profile()
+    s = ref.metadata["solver"]
+    units = sp.unit_costs(integ, (s["t_end_s"] - float(ref.t[0])) / s["steps"], repeats=9)
+    for path, r, wall in (("reference", ref, wall_ref), ("fast", fast, wall_fast)):
+        info[f"profile_{path}"] = sp.breakdown(units, r, path, integ.problem, run_wall_s=wall)
+
+
 def _solver_info(r) -> dict:
     s = r.metadata["solver"]
     return {k: s[k] for k in ("steps", "rejected", "rhs_evaluations", "jacobians")}
@@ -96,9 +106,7 @@ def test_fast_path_compressor_startup(benchmark):
     assert ms.layout.size == ref.state.shape[1]
     t_last = float(ref.t[-1])
     integ = MachineIntegrator(ms, ref.state[-1], t_last + 1.0, t0=t_last)
-    prof = _step_profile()
-    for path, r, wall in (("reference", ref, wall_ref), ("fast", fast, wall_fast)):
-        info[f"profile_{path}"] = prof.profile(integ, r, path, run_wall_s=wall, repeats=7)
+    _profiles(info, integ, ref, fast, wall_ref, wall_fast)
 
 
 def test_fast_path_table1_orbit_50_revolutions(benchmark):
@@ -136,6 +144,4 @@ def test_fast_path_table1_orbit_50_revolutions(benchmark):
     from tpjb.nonlinear.runs import BearingIntegrator
 
     integ = BearingIntegrator(system, ref.state[-1], t0=float(ref.t[-1]), max_revolutions=1)
-    prof = _step_profile()
-    for path, r, wall in (("reference", ref, wall_ref), ("fast", fast, wall_fast)):
-        info[f"profile_{path}"] = prof.profile(integ, r, path, run_wall_s=wall, repeats=7)
+    _profiles(info, integ, ref, fast, wall_ref, wall_fast)

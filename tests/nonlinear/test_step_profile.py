@@ -108,7 +108,9 @@ def test_breakdown_accounts_for_the_wall(table1, path):
     """Every unit cost is a positive finite time; the parts (count x unit cost, the remainder
     and the time outside the loop) add up to the wall the breakdown is given, their fractions to
     1, and the per-step and per-revolution figures are the parts over the run's steps and
-    revolutions; the Jacobian part is the Jacobians times the unit cost of this path's hook."""
+    revolutions; the Jacobian part is the Jacobians times the unit cost of this path's hook; the
+    LU part's bounds are one factorisation per attempt (the part itself) and, for the fast
+    path, one per Jacobian, the remainder's the same interval shifted."""
     sp = _step_profile()
     _, runs, integ, units = table1
     r = runs[path]
@@ -126,6 +128,15 @@ def test_breakdown_accounts_for_the_wall(table1, path):
     assert b["revolutions"] == REVOLUTIONS == r.metadata["revolutions"]
     assert math.isclose(parts["jacobian"],
                         b["counts"]["jacobians"] * units[f"jacobian_{path}"], rel_tol=1e-12)
+    lo, hi = b["bounds"]["lu_s"]
+    assert hi == parts["lu"] and lo <= hi and b["bounds"]["remainder_s"][0] == parts["remainder"]
+    assert math.isclose(b["bounds"]["remainder_s"][1] - parts["remainder"], hi - lo,
+                        rel_tol=1e-12, abs_tol=1e-15)
+    if path == "reference":                    # one W and LU per attempt: exact
+        assert lo == hi
+    else:                                      # between one per Jacobian and one per attempt
+        assert math.isclose(hi - lo, (b["counts"]["attempts"] - b["counts"]["jacobians"])
+                            * units["factor_fast"], rel_tol=1e-12)
     for k, v in parts.items():
         assert math.isclose(b["per_step_us"][k] * b["counts"]["steps"], 1e6 * v, rel_tol=1e-12,
                             abs_tol=1e-9)
