@@ -91,6 +91,21 @@ def test_linear_vs_nonlinear_reports_the_inlet_fed_original_case_unjudged():
     assert {"compressor_original", "compressor_original without the leading-edge inlet"} <= kinds
 
 
+def test_step_convergence_reports_the_paths_difference_unjudged():
+    """Both paths' rows per load in the table; fast_vs_reference_<F> = |r_max(fast) /
+    r_max(reference) - 1| of those rows (default tolerance), reported, not judged; every judged
+    reference metric has its fast-path twin, judged at the same tolerance."""
+    r = quick("step-convergence")
+    rows = {row["integrator"]: row for row in r.table if row["rotating_load_lbf"] == 2000.0}
+    assert set(rows) == {"reference", "fast"}
+    key = "fast_vs_reference_2000lbf"
+    assert key not in r.tolerances
+    assert r.metrics[key] == abs(rows["fast"]["max_radius"] / rows["reference"]["max_radius"]
+                                 - 1.0)
+    judged_ref = [k for k in r.tolerances if not k.endswith("_fast")]
+    assert judged_ref and all(r.tolerances[k + "_fast"] == r.tolerances[k] for k in judged_ref)
+
+
 def test_table1_orbits_grow_with_load_and_report_every_pad():
     r = quick("table1-orbits")
     assert r.metrics["max_radius_pct_3000lbf"] > r.metrics["max_radius_pct_1000lbf"]
