@@ -21,7 +21,13 @@ PINNED = {
     # halving the step (error target / 8 for the h^3 local error of Rosenbrock 2(3)) moves a
     # converged orbit by O(err) ~ 1e-5; orbit sizes and pivot loads are reported to ~3 figures,
     # so a converged result moves by < 0.5 %. Expected change 0.
-    "step-convergence": {"orbit_change_*": (0.0, 0.005), "halfpp_change_*": (0.0, 0.005),
+    # The fast path (ROS34PW2, suffix _fast) is judged alike: its embedded estimate is also
+    # err ~ h^3, so the same target / 8 halves its step; its patterns come first (the first
+    # matching pattern applies) so that a fast-path metric that drops out fails the test.
+    "step-convergence": {"orbit_change_*_fast": (0.0, 0.005), "halfpp_change_*_fast": (0.0, 0.005),
+                         "pivot_change_*_fast": (0.0, 0.005), "spike_change_*_fast": (0.0, 0.005),
+                         "step_ratio_error_*_fast": (0.0, 0.25),
+                         "orbit_change_*": (0.0, 0.005), "halfpp_change_*": (0.0, 0.005),
                          "pivot_change_*": (0.0, 0.005), "spike_change_*": (0.0, 0.005),
                          # local error ~ h^3: a target / 8 halves the step, asymptotically
                          # exactly; the controller's safety factors and rejected steps leave it
@@ -83,6 +89,21 @@ def test_linear_vs_nonlinear_reports_the_inlet_fed_original_case_unjudged():
     assert "original_amp_err_max" in r.tolerances
     kinds = {row["kind"] for row in r.table}
     assert {"compressor_original", "compressor_original without the leading-edge inlet"} <= kinds
+
+
+def test_step_convergence_reports_the_paths_difference_unjudged():
+    """Both paths' rows per load in the table; fast_vs_reference_<F> = |r_max(fast) /
+    r_max(reference) - 1| of those rows (default tolerance), reported, not judged; every judged
+    reference metric has its fast-path twin, judged at the same tolerance."""
+    r = quick("step-convergence")
+    rows = {row["integrator"]: row for row in r.table if row["rotating_load_lbf"] == 2000.0}
+    assert set(rows) == {"reference", "fast"}
+    key = "fast_vs_reference_2000lbf"
+    assert key not in r.tolerances
+    assert r.metrics[key] == abs(rows["fast"]["max_radius"] / rows["reference"]["max_radius"]
+                                 - 1.0)
+    judged_ref = [k for k in r.tolerances if not k.endswith("_fast")]
+    assert judged_ref and all(r.tolerances[k + "_fast"] == r.tolerances[k] for k in judged_ref)
 
 
 def test_table1_orbits_grow_with_load_and_report_every_pad():
