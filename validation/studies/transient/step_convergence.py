@@ -18,7 +18,14 @@ default tolerance and at the halved one, and the last revolution is compared:
   rattle spikes at closure): tolerance 0.005;
 * ``spike_change_<F>`` = the largest |S_k(h/2) / S_k(h) - 1| over the pads with a rattle spike S_k
   (first local maximum of the pivot load after a closure, `results.orbit_summary`): shows the
-  closures are resolved by the accepted steps; tolerance 0.005 (0 when no pad separates);
+  closures are resolved by the accepted steps; tolerance 0.005 (0 when no pad separates). A pad
+  whose pivot separates in one run of the pair but not in the other, where its least pivot load
+  is at most MARGINAL_LOAD (2e-3) of its peak, is left out and counted in ``marginal_pads_<F>``
+  (reported): whether such a pivot touches zero is not decided at the integrators' precision
+  (their pivot-load errors at the default tolerance reach 1.3e-3 of the largest load); measured:
+  the fast path at the default tolerance separates Table-1 pads whose least load on the
+  reference path is 0.36 N (2000 lbf, of a 14 kN peak) and 4e-4 N (1000 lbf), the halved run
+  does not;
 * ``step_ratio_error_<F>`` = |mean step(h) / mean step(h/2) - 2| / 2: shows that the halved run
   really used half the step, tolerance 0.25 (the step follows the error estimate, whose ratio is
   2 only asymptotically; a quarter of the factor still means 'about half');
@@ -71,6 +78,11 @@ def _run(system, y0, revolutions, tol, integrator="reference"):
 JUDGED = {"orbit_change": 0.005, "halfpp_change": 0.005, "pivot_change": 0.005,
           "spike_change": 0.005, "step_ratio_error": 0.25}
 PATH_SUFFIX = {"reference": "", "fast": "_fast"}
+# a pad whose pivot separates in one run of a pair and whose least pivot load in the other is at
+# most this fraction of its peak is marginal (module docstring): above the larger of the two
+# paths' pivot-load errors on the Table-1 orbit at the default tolerance (fast path 1.3e-3 of the
+# largest load, reference path 1.9e-4: README performance notes)
+MARGINAL_LOAD = 2e-3
 
 
 def compare(rotating_lbf: float, revolutions: int, tol: Tolerance = Tolerance(),
@@ -85,13 +97,21 @@ def compare(rotating_lbf: float, revolutions: int, tol: Tolerance = Tolerance(),
     a, step_a, ra = _run(system, y0, revolutions, tol, integrator)
     b, step_b, rb = _run(system, y0, revolutions, tol.halved(), integrator)
     pa, pb = max(a["peak_pivot_load"]), max(b["peak_pivot_load"])
-    spikes = [abs(sb / sa - 1.0) for sa, sb in zip(a["rattle_spike"], b["rattle_spike"]) if sa > 0]
+    spikes, marginal = [], 0
+    for k, (sa, sb) in enumerate(zip(a["rattle_spike"], b["rattle_spike"])):
+        if sa <= 0:
+            continue
+        if sb <= 0 and b["min_pivot_load"][k] <= MARGINAL_LOAD * b["peak_pivot_load"][k]:
+            marginal += 1         # separates in one run only, within the paths' accuracy of 0
+            continue
+        spikes.append(abs(sb / sa - 1.0))
     return {
         "integrator": integrator,
         "orbit_change": abs(b["max_radius"] / a["max_radius"] - 1.0),
         "halfpp_change": abs(b["half_pp"] / a["half_pp"] - 1.0),
         "pivot_change": abs(pb / pa - 1.0),
         "spike_change": max(spikes, default=0.0),
+        "marginal_pads": marginal,
         "step_ratio_error": abs(step_a / step_b - 2.0) / 2.0,
         "mean_step_s": step_a, "mean_step_halved_s": step_b,
         "max_radius": a["max_radius"], "half_pp": a["half_pp"], "peak_pivot_N": pa,
@@ -123,6 +143,7 @@ def run(quick: bool = False) -> StudyResult:
                 metrics[f"{k}_{tag}{suffix}"] = m[k]
                 tolerances[f"{k}_{tag}{suffix}"] = tol_k
             metrics[f"mean_step_{tag}{suffix}_s"] = m["mean_step_s"]
+            metrics[f"marginal_pads_{tag}{suffix}"] = m["marginal_pads"]
             metrics[f"explicit_stability_ratio_{tag}{suffix}"] = (m["mean_step_s"] * lam
                                                                   / RK4_REAL_LIMIT)
             table.append({"rotating_load_lbf": F, **m})
