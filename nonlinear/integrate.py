@@ -54,7 +54,14 @@ The fast path (control[CTL_METHOD] = 1 + index into `tableaus.METHODS`; `integra
 * the solve of W: the kinematic reduction (`tpjb.nonlinear.linear_solve`): the position rows of
   J (eta' = eta_dot, q' = q_dot, xi' = xi_dot, ...) are eliminated exactly, the LU is of the
   velocities' half;
-* step control: Gustafsson's predictive controller, no growth right after a rejection;
+* step control: Gustafsson's predictive controller, no growth right after a rejection; a step
+  rejected with a kept Jacobian and err <= STALE_RETRY_ERR (10) is tried again at the same size
+  with a fresh Jacobian, not cut to h max(0.2, 0.9 err^(-1/3)): part of its error is the kept
+  Jacobian's (a W-method's order holds for any matrix, its error constants do not), which the
+  cut would pay for in smaller steps. Measured on the compressor startup (cap 1/25 revolution):
+  82 613 steps + 27 304 rejected -> 71 404 + 31 216, RHS evaluations -7 %, the statistics'
+  differences from a converged reference-path run within the same 3e-3 as before (README
+  performance notes); above err 10 the cut is kept (a rejection that large is the step's own);
 * no cuts at the output times: the step's last evaluation is at its end (t + h, y_{n+1}) (the
   statistics, the record at the step end and the next step's F0 come from it), and the records
   at output times inside the step are the cubic Hermite interpolant of (y, f) at its two ends
@@ -203,6 +210,9 @@ _TABLEAUS = all_packed()
 # the fast path refactors W = I - h gamma J only when J is new or a W-method's step left this
 # band around the step of its last factorisation (a W-method keeps its order for any matrix)
 W_BAND_LO, W_BAND_HI = 0.8, 1.25
+# a W-method's step rejected with a kept (older) Jacobian and err <= STALE_RETRY_ERR is tried
+# again at the same size with a fresh Jacobian (module docstring, "The fast path")
+STALE_RETRY_ERR = 10.0
 # rows of the stage vectors vec (N_VEC, n_y); V_Y0 keeps the step's start state for the tangent
 V_F0, V_F1, V_F2, V_K1, V_K2, V_K3, V_YN, V_YS, V_T, V_Y0 = range(10)
 N_VEC = 10
@@ -450,7 +460,8 @@ def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
             continue
         if err > 1.0:
             counters[C_REJECT] += 1.0
-            hp = rejected_step(h, err, inv_q)
+            # with a kept Jacobian and a moderate error, the same step again with a fresh one
+            hp = h if age > 0.0 and err <= STALE_RETRY_ERR else rejected_step(h, err, inv_q)
             need_jac = age > 0.0
             h_prev = 0.0
             rejected = True
