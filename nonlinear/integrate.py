@@ -117,6 +117,9 @@ through five hooks and an optional sixth,
     problem_begin_fast(problem, t, y, jac, f0, dfdt, counters) (optional): `problem_begin` for
         the fast path, whose W-method needs an accurate approximation of J only (a kind
         without it: its begin),
+    problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters) (optional): J alone, for a
+        W-method's Jacobian refreshed within a call, where f0 already holds f(t, y) (a kind
+        without it: its begin_fast; the machine's skips begin's F0 and T),
 
 and `register_problem(cls, ProblemHooks(...))` maps a namedtuple class to its compiled hooks
 (`tpjb.nonlinear.problem_interface`; `tpjb.nonlinear.problems` registers the bearing-only,
@@ -174,7 +177,7 @@ from tpjb.nonlinear.machine_system import speed_at
 from tpjb.nonlinear.ode23s_step import (_D, _E32, _build_w, _error_norm,  # noqa: F401
                                         _next_step, _retry_step, _stage_k1, _stage_k2, _stage_k3)
 from tpjb.nonlinear.problem_interface import (ProblemHooks, problem_begin,  # noqa: F401
-                                              problem_begin_fast,
+                                              problem_begin_fast, problem_jacobian_fast,
                                               problem_contact, problem_record, problem_rhs,
                                               problem_step_stats, problem_tangent_forcing,
                                               register_problem)
@@ -397,6 +400,7 @@ def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
     fn = F2
     ttw = np.empty((S_MAX + 3, n, n_t))
     need_jac = True           # every call starts from a fresh J: a resumed run steps the same
+    call_start = True
     age = 0.0
     nr = n
     h_prev = 0.0              # the predictive controller's memory (this call's accepted steps)
@@ -407,7 +411,14 @@ def rosenbrock(problem, y, t_end, control, scale, counters, linalg):
     h_w = 0.0                 # the step of the current factorisation of W (0: none)
     while t < t_end - tiny:
         if need_jac:
-            if not problem_begin_fast(problem, t, y, jac, F0, T, counters):
+            # at a call's start J, F0 and T; later F0 is the last step's end evaluation and a
+            # W-method needs J alone (`problem_jacobian_fast`)
+            if call_start or not w_method:
+                ok = problem_begin_fast(problem, t, y, jac, F0, T, counters)
+            else:
+                ok = problem_jacobian_fast(problem, t, y, jac, F0, T, counters)
+            call_start = False
+            if not ok:
                 code = RUN_CONTACT
                 break
             nr = kinematic_rows(jac, kin, order)

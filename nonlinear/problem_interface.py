@@ -17,15 +17,16 @@ from numba.extending import overload
 from tpjb.nonlinear.errors import InputError
 
 ProblemHooks = namedtuple("ProblemHooks",
-                          "begin rhs contact step_stats record tangent_forcing begin_fast",
-                          defaults=(None, None))
+                          "begin rhs contact step_stats record tangent_forcing begin_fast "
+                          "jacobian_fast", defaults=(None, None, None))
 ProblemHooks.__doc__ = ("The compiled hooks of a problem kind (module docstring), each "
                         "taking the problem first: begin(problem, t, y, jac, f0, dfdt, counters), "
                         "rhs(problem, t, y, dy), contact(problem, counters), "
                         "step_stats(problem, t, h, y) -> int (0: go on), record(problem, i, t, y), "
                         "and optionally tangent_forcing(problem, t, y, G) (None: G = 0) and "
                         "begin_fast (begin's signature: the fast path's Jacobian, any accurate "
-                        "approximation; None: begin).")
+                        "approximation; None: begin) and jacobian_fast (begin's signature: J "
+                        "only, where f0 already holds f(t, y); None: begin_fast).")
 _PROBLEMS: dict = {}
 
 
@@ -80,6 +81,26 @@ def problem_begin_fast(problem, t, y, jac, f0, dfdt, counters):
     """Hook stub (compiled code only): `problem_begin` for the fast path (a W-method needs an
     accurate approximation of J only); the kind's optional begin_fast, else its begin."""
     raise NotImplementedError("problem hooks are called from compiled code")
+
+
+def problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters):
+    """Hook stub (compiled code only): the fast path's J at (t, y) where f0 already holds
+    f(t, y) (an accepted step's end evaluation) and T is not used (a W-method): the kind's
+    optional jacobian_fast (J alone), else its begin_fast (which also recomputes f0, the same
+    values, and T)."""
+    raise NotImplementedError("problem hooks are called from compiled code")
+
+
+@overload(problem_jacobian_fast)
+def _ol_jacobian_fast(problem, t, y, jac, f0, dfdt, counters):
+    fn = _hook(problem, "jacobian_fast")
+    if fn is None:
+        fn = _hook(problem, "begin_fast")
+    if fn is None:
+        fn = _hook(problem, "begin")
+    if fn is not None:
+        return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0, dfdt,
+                                                                 counters)
 
 
 @overload(problem_begin_fast)

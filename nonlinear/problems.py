@@ -184,6 +184,17 @@ def _machine_begin_fast(p, t, y, jac, f0, dfdt, counters):
 
 
 @njit(cache=True)
+def _machine_jacobian_fast(p, t, y, jac, f0, dfdt, counters):
+    """The fast path's J where f0 = f(t, y) is known (`problem_interface.problem_jacobian_fast`):
+    `machine_jacobian(..., structured=True)` alone, without begin's F0 and T (one right-hand
+    side and the unbalance's time derivative saved per Jacobian)."""
+    machine_jacobian(t, y, jac, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.jac_scratch,
+                     True)
+    counters[C_JAC] += 1.0
+    return True
+
+
+@njit(cache=True)
 def _machine_rhs(p, t, y, dy):
     return machine_rhs(t, y, dy, p.rotor, p.supports, p.pad_off, p.blocks, p.works, p.rhs_scratch)
 
@@ -283,7 +294,8 @@ register_problem(BearingProblem, ProblemHooks(_bearing_begin, _bearing_rhs, _bea
                                               begin_fast=_bearing_begin_fast))
 register_problem(MachineProblem, ProblemHooks(_machine_begin, _machine_rhs, _machine_contact,
                                               _machine_step_stats, _machine_record,
-                                              begin_fast=_machine_begin_fast))
+                                              begin_fast=_machine_begin_fast,
+                                              jacobian_fast=_machine_jacobian_fast))
 
 
 # ---- building the problems (Python) -----------------------------------------------------------

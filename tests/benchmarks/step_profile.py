@@ -18,7 +18,10 @@ step loop makes for them (`tpjb.nonlinear.integrate.rosenbrock`):
 
     rhs              problem_rhs(problem, t, y, dy)                            (both paths)
     jacobian         problem_begin (reference) / problem_begin_fast (fast): J, F0 (and its
-                     evaluations: bearing-only 9 / 5 right-hand sides, machine 1), T = df/dt
+                     evaluations: bearing-only 9 / 5 right-hand sides, machine 1), T = df/dt;
+                     the fast path refreshes J within a call by problem_jacobian_fast (the
+                     machine: J alone, without F0 and T; bearing-only: its begin_fast), timed
+                     as jacobian_fast_refresh
     factor           reference: W = I - h d J (`ode23s_step._build_w`) and `lu_factor` of the
                      full W; fast: `kinematic_factor` (W_R built from J and factored, nr rows)
     kinematic_rows   fast: `kinematic_rows` (once after every Jacobian)
@@ -33,7 +36,8 @@ J = jacobians and the result's records):
     exact     steps S, rejected R, attempts A = S + R, jacobians J, rhs_evaluations E,
               rhs_in_jacobian = J x (evaluations its begin counts: `problems`
               BEARING_JACOBIAN_EVALUATIONS(_STRUCTURED), 1 for the machine and the linear
-              problem), rhs_stages = E - rhs_in_jacobian (every other evaluation: the stages,
+              problem; the fast path's machine Jacobians count none: only the one at a call's
+              start adds F0, one per chunk, left out), rhs_stages = E - rhs_in_jacobian (every other evaluation: the stages,
               the fast path's step-end and dense-output evaluations), step_stats = S,
               records = len(result.t) - 1 (record 0 is written in Python, outside the loop);
               reference path: factorisations = A (one W and LU per attempt);
@@ -77,10 +81,12 @@ from tpjb.nonlinear.integrate import C_T
 from tpjb.nonlinear.linear_solve import (kinematic_factor, kinematic_rows, kinematic_solve,
                                          lu_factor, lu_solve)
 from tpjb.nonlinear.ode23s_step import _D, _build_w
-from tpjb.nonlinear.problem_interface import (problem_begin, problem_begin_fast, problem_record,
+from tpjb.nonlinear.problem_interface import (problem_begin, problem_begin_fast,
+                                              problem_jacobian_fast, problem_record,
                                               problem_rhs, problem_step_stats)
 from tpjb.nonlinear.problems import (BEARING_JACOBIAN_EVALUATIONS,
-                                     BEARING_JACOBIAN_EVALUATIONS_STRUCTURED, BearingProblem)
+                                     BEARING_JACOBIAN_EVALUATIONS_STRUCTURED, BearingProblem,
+                                     MachineProblem)
 from tpjb.nonlinear.tableaus import H_GAMMA, H_STAGES, TB_HEAD, packed
 
 REFERENCE_STAGES = 3                       # ode23s: k1, k2, k3, one solve each
@@ -93,7 +99,7 @@ PARTS = ("rhs", "jacobian", "lu", "solves", "stats_records", "remainder")
 # ---- the compiled loops: part `part` called n times (a checksum keeps the calls observable);
 # one loop per problem kind and one for the linear algebra, so that the hooks' kernels are linked
 # and compiled once
-PART_RHS, PART_BEGIN, PART_BEGIN_FAST, PART_STEP_STATS, PART_RECORD = range(5)
+PART_RHS, PART_BEGIN, PART_BEGIN_FAST, PART_STEP_STATS, PART_RECORD, PART_JAC_FAST = range(6)
 LA_FULL_FACTOR, LA_FULL_SOLVE, LA_KIN_ROWS, LA_KIN_FACTOR, LA_KIN_SOLVE = range(5)
 
 
@@ -111,6 +117,10 @@ def _loop_problem(part, problem, t, h, y, dy, jac, f0, dfdt, counters, n):
     elif part == PART_BEGIN_FAST:
         for _ in range(n):
             problem_begin_fast(problem, t, y, jac, f0, dfdt, counters)
+            s += jac[0, 0]
+    elif part == PART_JAC_FAST:
+        for _ in range(n):
+            problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters)
             s += jac[0, 0]
     elif part == PART_STEP_STATS:
         for _ in range(n):
@@ -208,6 +218,7 @@ def unit_costs(integ, h: float, target_s: float = 0.02, repeats: int = 5) -> dic
     b0 = h * f0
     out["factor_reference"] = la(LA_FULL_FACTOR, h * _D, ny, b0)
     out["solve_reference"] = la(LA_FULL_SOLVE, h * _D, ny, b0)
+    out["jacobian_fast_refresh"] = prob(PART_JAC_FAST)
     out["jacobian_fast"] = prob(PART_BEGIN_FAST)            # the fast path's J in jac
     out["kinematic_rows"] = la(LA_KIN_ROWS, 0.0, ny, b0)
     nr = int(kinematic_rows(jac, kin, order))
@@ -226,7 +237,7 @@ def _evaluations_per_jacobian(problem, integrator: str) -> float:
     if isinstance(problem, BearingProblem):
         return (BEARING_JACOBIAN_EVALUATIONS if integrator == "reference"
                 else BEARING_JACOBIAN_EVALUATIONS_STRUCTURED)
-    return 1.0
+    return 0.0 if integrator == "fast" and isinstance(problem, MachineProblem) else 1.0
 
 
 def counts(solver: dict, n_records: int, problem, integrator: str) -> dict:
@@ -265,7 +276,8 @@ def breakdown(units: dict, result, integrator: str, problem, run_wall_s: float |
                        else int(meta["revolutions"]))
     path = "reference" if integrator == "reference" else "fast"
     sec = {"rhs": c["rhs_stages"] * units["rhs"],
-           "jacobian": c["jacobians"] * units[f"jacobian_{path}"],
+           "jacobian": c["jacobians"] * units["jacobian_fast_refresh" if path == "fast"
+                                             else "jacobian_reference"],
            "lu": c["factorisations"] * units[f"factor_{path}"],
            "solves": c["solves"] * units[f"solve_{path}"],
            "stats_records": c["step_stats"] * units["step_stats"] + c["records"] * units["record"]}

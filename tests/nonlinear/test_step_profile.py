@@ -108,7 +108,8 @@ def test_breakdown_accounts_for_the_wall(table1, path):
     """Every unit cost is a positive finite time; the parts (count x unit cost, the remainder
     and the time outside the loop) add up to the wall the breakdown is given, their fractions to
     1, and the per-step and per-revolution figures are the parts over the run's steps and
-    revolutions; the Jacobian part is the Jacobians times the unit cost of this path's hook; the
+    revolutions; the Jacobian part is the Jacobians times the unit cost of this path's hook (the
+    fast path's: its refresh within a call, `problem_jacobian_fast`); the
     LU part's bounds are one factorisation per attempt (the part itself) and, for the fast
     path, one per Jacobian, the remainder's the same interval shifted."""
     sp = _step_profile()
@@ -126,8 +127,8 @@ def test_breakdown_accounts_for_the_wall(table1, path):
     assert math.isclose(parts["outside_loop"], run_wall - r.timing["wall_s"], rel_tol=1e-12)
     assert math.isclose(sum(b["fraction"].values()), 1.0, rel_tol=1e-12)
     assert b["revolutions"] == REVOLUTIONS == r.metadata["revolutions"]
-    assert math.isclose(parts["jacobian"],
-                        b["counts"]["jacobians"] * units[f"jacobian_{path}"], rel_tol=1e-12)
+    hook = "jacobian_fast_refresh" if path == "fast" else "jacobian_reference"
+    assert math.isclose(parts["jacobian"], b["counts"]["jacobians"] * units[hook], rel_tol=1e-12)
     lo, hi = b["bounds"]["lu_s"]
     assert hi == parts["lu"] and lo <= hi and b["bounds"]["remainder_s"][0] == parts["remainder"]
     assert math.isclose(b["bounds"]["remainder_s"][1] - parts["remainder"], hi - lo,
