@@ -80,10 +80,11 @@ The fast path (control[CTL_METHOD] = 1 + index into `tableaus.METHODS`; `integra
   1/25 of a revolution), with the per-revolution extrema refined between steps (`step_stats`,
   "Refined extrema"): the cap of 1/100 guarded the sampling of those extrema; at 1/25 the error
   control sets the step (the compressor startup takes the same steps with a cap of 1/10).
-  Measured on that startup against a converged reference-path run (README performance notes):
-  records 1.5e-4 C (reference path 2.4e-4 C), per-revolution largest radius 2.1e-3 C
-  (6.4e-4 C), peak pivot loads 2.6e-3 of the largest (9.5e-4), least film 1.7e-3 C (7.7e-4 C),
-  the largest differences in the start transient's first 20 revolutions; a run's steps depend
+  Measured on that startup against a converged reference-path run (README performance notes;
+  with the same-size retry below): records 1.5e-4 C (reference path 2.4e-4 C), per-revolution
+  largest radius 1.3e-3 C (6.4e-4 C), peak pivot loads 2.6e-3 of the largest (9.5e-4), least
+  film 2.8e-3 C (7.7e-4 C), the largest differences in the start transient's first 20
+  revolutions (after them 8.0e-4 C and 6.5e-4 C for radius and film); a run's steps depend
   on the ends of its calls (a fresh Jacobian and no controller memory at each call; a call's
   end cuts a step): a resumed run equals the uninterrupted one through the same chunk ends;
 * a record that does not fit its buffer stops the run after the step that contained its time
@@ -609,7 +610,9 @@ METHOD_DESCRIPTIONS = {
     "reference": "ode23s (Rosenbrock 2(3), L-stable, error control)",
     "fast": f"{FAST_METHOD} (Rosenbrock-W 3(2), L-stable, error control at "
             f"{FAST_RTOL_FACTOR:g} x rtol, Jacobian kept over up to {FAST_JAC_AGE:g} steps, "
-            f"kinematically reduced W, predictive step control, dense-output records)"}
+            f"kinematically reduced W, predictive step control, dense-output records; machine "
+            f"runs: step cap {FAST_MACHINE_CAP_FACTOR:g} x the tolerance's, per-revolution "
+            f"extrema refined between steps)"}
 
 
 def check_integrator(name) -> str:

@@ -91,34 +91,30 @@ def problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters):
     raise NotImplementedError("problem hooks are called from compiled code")
 
 
+def _first_begin_hook(problem, names):
+    """The implementation of a begin-like stub (signature of `problem_begin`): the first of the
+    hooks `names` that the kind of `problem` registered (None: no implementation)."""
+    for name in names:
+        fn = _hook(problem, name)
+        if fn is not None:
+            return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0,
+                                                                     dfdt, counters)
+    return None
+
+
 @overload(problem_jacobian_fast)
 def _ol_jacobian_fast(problem, t, y, jac, f0, dfdt, counters):
-    fn = _hook(problem, "jacobian_fast")
-    if fn is None:
-        fn = _hook(problem, "begin_fast")
-    if fn is None:
-        fn = _hook(problem, "begin")
-    if fn is not None:
-        return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0, dfdt,
-                                                                 counters)
+    return _first_begin_hook(problem, ("jacobian_fast", "begin_fast", "begin"))
 
 
 @overload(problem_begin_fast)
 def _ol_begin_fast(problem, t, y, jac, f0, dfdt, counters):
-    fn = _hook(problem, "begin_fast")
-    if fn is None:
-        fn = _hook(problem, "begin")
-    if fn is not None:
-        return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0, dfdt,
-                                                                 counters)
+    return _first_begin_hook(problem, ("begin_fast", "begin"))
 
 
 @overload(problem_begin)
 def _ol_begin(problem, t, y, jac, f0, dfdt, counters):
-    fn = _hook(problem, "begin")
-    if fn is not None:
-        return lambda problem, t, y, jac, f0, dfdt, counters: fn(problem, t, y, jac, f0, dfdt,
-                                                                 counters)
+    return _first_begin_hook(problem, ("begin",))
 
 
 @overload(problem_rhs)

@@ -55,9 +55,10 @@ from tpjb.nonlinear.errors import DamageLimitError, InputError, SimulationError
 from tpjb.nonlinear.film import OUT_HMIN
 from tpjb.nonlinear.integrate import (C_FAIL_HMIN, C_FAIL_PAD, C_FEV, C_H, C_JAC, C_NREC,
                                       C_REJECT, C_STEPS, C_T, C_TOUT, CTL_SIZE,
-                                      FAST_MACHINE_CAP_FACTOR, N_COUNTERS, METHOD_DESCRIPTIONS, N_PAD_STATS, N_VEC, RUN_CONTACT,
-                                      RUN_DAMAGE, RUN_DONE, RUN_MESSAGES, Tolerance,
-                                      check_integrator, path_control, rosenbrock, state_scales)
+                                      FAST_MACHINE_CAP_FACTOR, METHOD_DESCRIPTIONS, N_COUNTERS,
+                                      N_PAD_STATS, N_VEC, RUN_CONTACT, RUN_DAMAGE, RUN_DONE,
+                                      RUN_MESSAGES, Tolerance, check_integrator, path_control,
+                                      rosenbrock, state_scales)
 from tpjb.nonlinear.problems import CONTACT_BEARING_STRIDE, bearing_problem, machine_problem
 from tpjb.nonlinear.results import (STATUS_FINISHED, STATUS_RUNNING, STATUS_STOPPED,
                                     MachineResult, TransientResult, normalize_status, periodicity,

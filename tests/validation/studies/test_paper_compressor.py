@@ -122,6 +122,11 @@ def test_the_content_key_follows_the_case_text_and_the_run_parameters(tmp_path, 
                    end=3300 * RPM, rate=300 * RPM).key() != key
     assert RunSpec("startup", str(case), 5 * OZ_IN, "impeller", start=3000 * RPM,
                    end=3300 * RPM, rate=300 * RPM, cells=20).key() != key
+    fast = RunSpec("startup", str(case), 5 * OZ_IN, "impeller", start=3000 * RPM,
+                   end=3300 * RPM, rate=300 * RPM, integrator="fast")
+    assert fast.key() != key and fast.parameters()["integrator"] == "fast"
+    # the default path stays out of the parameters: the keys of the runs stored before
+    assert "integrator" not in spec.parameters()
     bearings = case.parent / "compressor_alternate_bearings.toml"
     bearings.write_text(bearings.read_text() + "\n# an edit of the bearing file\n")
     assert spec.key() != key                 # the bearing file is part of the case's text
@@ -135,6 +140,9 @@ def test_run_spec_rejects_a_ramp_without_range():
                 rate=30.0)
     with pytest.raises(InputError, match="kind"):
         RunSpec("sweep", "compressor_alternate", 1e-3, "impeller")
+    with pytest.raises(InputError, match="integrator"):
+        RunSpec("startup", "compressor_alternate", 1e-3, "impeller", start=200.0, end=300.0,
+                rate=30.0, integrator="rk4")
 
 
 @pytest.mark.slow

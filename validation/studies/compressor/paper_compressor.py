@@ -107,7 +107,9 @@ class Settings:
     (below, above): sweep (1 - below) N_lin .. (1 + above) N_lin; skip_time [s] of start transient
     left out; steady_revolutions, steady_window (analysed); linear_step [rad/s] of the whole-range
     grid; coarse_points, window_points of the windowed linear grid; study_1987: None (not run),
-    "quick" or "full"; settle_time [s]: longest settle to the static equilibrium."""
+    "quick" or "full"; settle_time [s]: longest settle to the static equilibrium; integrator: the
+    machine runs' integrator path (`tpjb.nonlinear.integrate.INTEGRATORS`; the study's results
+    are judged on the default, "reference": "fast" is for timing and what-if runs)."""
 
     rate: float = RAMP_RATE
     cells: int | None = None
@@ -121,6 +123,7 @@ class Settings:
     window_points: int = 31
     study_1987: str | None = "full"
     settle_time: float = 3.0
+    integrator: str = "reference"
 
     def drops(self) -> str:
         """What these settings leave out of the full study ('' for none)."""
@@ -161,7 +164,8 @@ def steady_spec(config, settings: Settings) -> RunSpec:
     ub = c.unbalance("steady")
     return RunSpec("steady", config, ub.amounts[0], ub.station_name,
                    speed=c.operating.rated_speed, revolutions=settings.steady_revolutions,
-                   cells=settings.cells, settle_time=settings.settle_time)
+                   cells=settings.cells, settle_time=settings.settle_time,
+                   integrator=settings.integrator)
 
 
 def window_of(config, settings: Settings, linear: LinearResponse | None) -> tuple:
@@ -181,7 +185,8 @@ def startup_specs(config, settings: Settings, window: tuple) -> list[RunSpec]:
     c = _case(config)
     station = c.unbalance("startup").station_name
     return [RunSpec("startup", config, u, station, start=window[0], end=window[1],
-                    rate=settings.rate, cells=settings.cells, settle_time=settings.settle_time)
+                    rate=settings.rate, cells=settings.cells, settle_time=settings.settle_time,
+                    integrator=settings.integrator)
             for u in startup_levels(c, settings)]
 
 

@@ -62,6 +62,7 @@ from pathlib import Path
 import numpy as np
 
 from tpjb.nonlinear.errors import InputError
+from tpjb.nonlinear.integrate import check_integrator
 from tpjb.nonlinear.results import read_timing
 from tpjb.reference.units import OZ_IN
 from tpjb.validation.pipeline import jobs as _jobs
@@ -115,7 +116,8 @@ class RunSpec:
     """One machine run of the study (SI). kind "startup": ramp start -> end [rad/s] at `rate`
     [rad/s^2]; kind "steady": constant `speed` [rad/s] for `revolutions`. config: machine case
     name or path; amount: unbalance [kg m] at `station`; cells: film cells per pad (None: the
-    case's); settle_time [s]: longest settle to the static equilibrium."""
+    case's); settle_time [s]: longest settle to the static equilibrium; integrator: the path
+    (`tpjb.nonlinear.integrate.INTEGRATORS`; part of the content key unless the default)."""
 
     kind: str
     config: str
@@ -128,10 +130,12 @@ class RunSpec:
     revolutions: int = 0
     cells: int | None = None
     settle_time: float = 3.0
+    integrator: str = "reference"
 
     def __post_init__(self):
         if self.kind not in KINDS:
             raise InputError("kind", self.kind, f"one of {KINDS}")
+        check_integrator(self.integrator)
         if not self.amount >= 0.0:
             raise InputError("amount", self.amount, "an unbalance >= 0 kg m")
         if self.kind == "startup" and not (self.start > 0 and self.end > self.start
@@ -160,6 +164,8 @@ class RunSpec:
 
         p = dataclasses.asdict(self)
         p["cutoff_factor"] = MACHINE_CUTOFF_FACTOR
+        if self.integrator == "reference":      # the keys of the runs of before
+            p.pop("integrator")
         if self.kind == "startup":
             for k in ("speed", "revolutions"):
                 p.pop(k)
@@ -228,11 +234,12 @@ def execute_run(spec: RunSpec, folder) -> RunOutcome:
         if spec.kind == "startup":
             result = startup_run(spec.config, spec.amount, spec.start, spec.end, spec.rate,
                                  station=spec.station, cells=spec.cells, checkpoint=str(ckpt),
-                                 settle_time=spec.settle_time, resume=True)
+                                 settle_time=spec.settle_time, resume=True,
+                                 integrator=spec.integrator)
         else:
             result = steady_run(spec.config, spec.amount, spec.speed, spec.revolutions,
                                 station=spec.station, cells=spec.cells,
-                                settle_time=spec.settle_time)
+                                settle_time=spec.settle_time, integrator=spec.integrator)
     except Exception as exc:
         status = _OUTCOME[_jobs.run_status(exc)]
         if status != "stopped":   # a fault of the software: reported as an error, never a stop
