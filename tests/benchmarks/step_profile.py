@@ -110,17 +110,14 @@ def _loop_problem(part, problem, t, h, y, dy, jac, f0, dfdt, counters, n):
         for _ in range(n):
             problem_rhs(problem, t, y, dy)
             s += dy[0]
-    elif part == PART_BEGIN:
-        for _ in range(n):
-            problem_begin(problem, t, y, jac, f0, dfdt, counters)
-            s += jac[0, 0]
-    elif part == PART_BEGIN_FAST:
-        for _ in range(n):
-            problem_begin_fast(problem, t, y, jac, f0, dfdt, counters)
-            s += jac[0, 0]
-    elif part == PART_JAC_FAST:
-        for _ in range(n):
-            problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters)
+    elif part == PART_BEGIN or part == PART_BEGIN_FAST or part == PART_JAC_FAST:
+        for _ in range(n):      # the branch costs ~ns against a Jacobian's ~10-100 us
+            if part == PART_BEGIN:
+                problem_begin(problem, t, y, jac, f0, dfdt, counters)
+            elif part == PART_BEGIN_FAST:
+                problem_begin_fast(problem, t, y, jac, f0, dfdt, counters)
+            else:
+                problem_jacobian_fast(problem, t, y, jac, f0, dfdt, counters)
             s += jac[0, 0]
     elif part == PART_STEP_STATS:
         for _ in range(n):
