@@ -77,9 +77,12 @@ def test_linear_stage_designs_per_minute(benchmark, stage):
     _report(benchmark, "designs", len(designs), times)
 
 
-def test_startup_stage_startups_per_minute(benchmark):
+@pytest.mark.parametrize("integrator", ["reference", "fast"])
+def test_startup_stage_startups_per_minute(benchmark, integrator):
+    """On both integrator paths (the space file's [startup] integrator)."""
     space = load_space("compressor_redesign").restrict(STARTUP_LEVELS)
-    startup = dataclasses.replace(space.startup, start=2000 * RPM, end=2600 * RPM)
+    startup = dataclasses.replace(space.startup, start=2000 * RPM, end=2600 * RPM,
+                                  integrator=integrator)
     space = dataclasses.replace(space, startup=startup)
     case = sweep_case(space)
     designs = space.designs()[1:]

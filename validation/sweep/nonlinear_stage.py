@@ -142,7 +142,8 @@ def _run(req, amount: float, s: StartupSettings, checkpoint: str | None) -> RunR
     rate = math.copysign(s.rate, s.end - s.start)
     try:
         r = startup_run(req, amount, s.start, s.end, rate, station=s.station, cells=s.cells,
-                        settle_time=s.settle_time, checkpoint=checkpoint, resume=s.resume)
+                        settle_time=s.settle_time, checkpoint=checkpoint, resume=s.resume,
+                        integrator=s.integrator)
     except SimulationError as exc:
         part = exc.partial if exc.partial is not None and hasattr(exc.partial, "rev_time") else None
         if part is None or part.rev_time.shape[0] < 3:

@@ -34,8 +34,10 @@ class ScreenSettings:
 @dataclass(frozen=True)
 class StartupSettings:
     """Ramp start, end [rad/s] and rate [rad/s^2] (> 0), unbalance amounts [kg m] at `station`,
-    film cells per pad (None: the case's), longest settle to the start equilibrium [s]; run
-    options: checkpoint folder and whether to continue checkpointed runs."""
+    film cells per pad (None: the case's), longest settle to the start equilibrium [s], the
+    integrator path (`tpjb.nonlinear.integrate.INTEGRATORS`; part of the identity only when not
+    the default "reference", so that records computed before keep their keys); run options:
+    checkpoint folder and whether to continue checkpointed runs."""
 
     start: float
     end: float
@@ -44,6 +46,7 @@ class StartupSettings:
     station: str = "impeller"
     cells: int | None = None
     settle_time: float = 3.0
+    integrator: str = "reference"
     checkpoint_dir: str | None = field(default=None, compare=False)
     resume: bool = field(default=False, compare=False)
 
@@ -51,4 +54,6 @@ class StartupSettings:
         d = asdict(self)
         d.pop("checkpoint_dir")
         d.pop("resume")
+        if self.integrator == "reference":
+            d.pop("integrator")
         return d

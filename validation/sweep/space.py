@@ -29,7 +29,8 @@ File layout (values with units as in case files; every error names the file, the
     [startup]  the nonlinear stage (`settings.StartupSettings`): from, to (default the
                case's startup range), rate, unbalance (list; default the largest amount of the
                case's "startup" unbalance set), station, cells (default the case's), settle,
-               min_film (the ranking's film gate over the startups)
+               integrator ("reference", the default, or "fast": the integrator path of the
+               startups), min_film (the ranking's film gate over the startups)
 
 Parameters (`PARAMETERS`: the [bearing.<n>] key each one sets in the case file): pad_count, pad_arc,
 pivot_offset, length, set_clearance, preload, leading_taper_arc, leading_taper_depth,
@@ -464,7 +465,8 @@ def load_space(name_or_path, machine: str | None = None) -> Space:
                          exclusive_minimum=True),
         amounts=tuple(amounts), station=st.string("station", "impeller"),
         cells=st.integer("cells", 0, minimum=0, maximum=4096) or None,
-        settle_time=st.quantity("settle", "time", 3.0, minimum=0.0, exclusive_minimum=True))
+        settle_time=st.quantity("settle", "time", 3.0, minimum=0.0, exclusive_minimum=True),
+        integrator=st.string("integrator", "reference", choices=("fast", "reference")))
     rules = dataclasses.replace(rules, min_film_startup=st.quantity("min_film", "length", 0.0, minimum=0.0))
     st.finish()
     root.finish()

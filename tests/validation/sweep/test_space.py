@@ -135,6 +135,8 @@ levels = ["base", { taper_arc = "5 deg", taper_depth = { coupling_end = "5 mil" 
     ('[[axis]]\nparameter = "length"\nvalues = [{ thrust_end = "4 in" }]', "axis[0].values[0].thrust_end"),
     ('[[axis]]\nparameter = "pivot_kind"\nvalues = ["hinge"]', "axis[0].values[0]"),
     ('[[axis]]\nparameter = "preload"\nvalues = [0.1]\n[screen]\ntop = -1', "screen.top"),
+    ('[[axis]]\nparameter = "preload"\nvalues = [0.1]\n[startup]\nintegrator = "rk4"',
+     "startup.integrator"),
 ])
 def test_bad_space_files_name_the_key(tmp_path, body, field):
     f = tmp_path / "bad.toml"
@@ -147,3 +149,17 @@ def test_bad_space_files_name_the_key(tmp_path, body, field):
 def test_unknown_space_is_an_input_error():
     with pytest.raises(InputError, match="compressor_redesign"):
         load_space("no_such_space")
+
+
+def test_the_startup_integrator_is_read_and_in_the_identity_only_when_not_the_default(tmp_path):
+    """[startup] integrator = "fast" reaches StartupSettings and the records' identity; the
+    default path stays out of the identity (the keys of the records computed before)."""
+    f = tmp_path / "s.toml"
+    body = ('[space]\nname = "i"\nmachine = "compressor_reduced"\n'
+            '[[axis]]\nparameter = "preload"\nvalues = [0.1]\n')
+    f.write_text(body + '[startup]\nintegrator = "fast"\n')
+    fast = load_space(str(f)).startup
+    assert fast.integrator == "fast" and fast.identity()["integrator"] == "fast"
+    f.write_text(body)
+    default = load_space(str(f)).startup
+    assert default.integrator == "reference" and "integrator" not in default.identity()
